@@ -1,0 +1,103 @@
+cmake_minimum_required(VERSION 3.25)
+project(usvplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(USVPLAN_WERROR "Treat warnings as errors" OFF)
+option(USVPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(USVPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(USVPLAN_BUILD_BENCH "Build the benchmarks" ON)
+option(USVPLAN_WITH_OMPL "Build the OMPL peer planners" ON)
+option(USVPLAN_WITH_PYTHON "Build the Python module (needs pybind11)" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(netCDF REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+find_path(SHAPELIB_INCLUDE_DIR shapefil.h REQUIRED)
+find_library(SHAPELIB_LIBRARY shp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings and sanitizers apply to our own targets only.
+add_library(usvplan_options INTERFACE)
+target_compile_options(usvplan_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(USVPLAN_WERROR)
+  target_compile_options(usvplan_options INTERFACE -Werror)
+endif()
+if(USVPLAN_SANITIZE)
+  target_compile_options(usvplan_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(usvplan_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The library: every module under src/ (one folder per module, see docs/architecture.md).
+file(GLOB_RECURSE USVPLAN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+if(NOT USVPLAN_WITH_OMPL)
+  list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/global/ompl_.*\\.cpp$")
+endif()
+add_library(usvplan ${USVPLAN_SOURCES})
+add_library(usvplan::usvplan ALIAS usvplan)
+target_include_directories(usvplan PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(usvplan SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
+target_link_libraries(usvplan
+  PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
+  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ ${SHAPELIB_LIBRARY}
+          $<BUILD_INTERFACE:usvplan_options>)
+set_target_properties(usvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(USVPLAN_WITH_OMPL)
+  pkg_check_modules(OMPL REQUIRED IMPORTED_TARGET ompl)
+  # OMPL's pkg-config asks for -std=c++14; we keep C++20 and take only its include dirs and libs.
+  target_include_directories(usvplan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(usvplan PRIVATE ompl)
+  target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_OMPL=1)
+endif()
+
+# The command-line program.
+file(GLOB USVPLAN_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/usvplan/*.cpp)
+add_executable(usvplan_cli ${USVPLAN_APP_SOURCES})
+set_target_properties(usvplan_cli PROPERTIES OUTPUT_NAME usvplan)
+target_link_libraries(usvplan_cli PRIVATE usvplan CLI11::CLI11 usvplan_options)
+
+if(USVPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(USVPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(USVPLAN_WITH_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+    add_subdirectory(python)
+  endif()
+endif()
+
+# Install and export, so another project can find_package(usvplan).
+install(TARGETS usvplan EXPORT usvplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS usvplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/usvplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT usvplanTargets NAMESPACE usvplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/usvplanConfig.cmake.in ${PROJECT_BINARY_DIR}/usvplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/usvplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/usvplanConfig.cmake ${PROJECT_BINARY_DIR}/usvplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan)

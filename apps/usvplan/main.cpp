@@ -1,0 +1,47 @@
+// usvplan: plan and simulate the voyage of an unmanned surface vessel (see README.md).
+#include <cstdio>
+#include <iostream>
+#include <utility>
+#include <vector>
+
+#include "commands.hpp"
+#include "usvplan/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"usvplan: current-aware, COLREGs-aware path planning and simulation for unmanned surface vessels"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "usvplan 0.1.0");
+
+  std::vector<std::pair<CLI::App*, usvplan::cli::Runner>> commands;
+  auto add = [&](usvplan::cli::Runner (*reg)(CLI::App&)) {
+    const auto before = app.get_subcommands({}).size();
+    auto run = reg(app);
+    auto subs = app.get_subcommands({});
+    if (subs.size() > before) commands.emplace_back(subs.back(), std::move(run));
+  };
+  add(&usvplan::cli::registerCheck);
+  add(&usvplan::cli::registerPlan);
+  add(&usvplan::cli::registerSimulate);
+  add(&usvplan::cli::registerBench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // bad arguments are bad input
+  }
+  try {
+    for (auto& [sub, run] : commands)
+      if (sub->parsed()) return run();
+  } catch (const usvplan::InputError& e) {
+    std::cerr << "usvplan: " << e.what() << '\n';
+    return 2;
+  } catch (const usvplan::InfeasibleError& e) {
+    std::cerr << "usvplan: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "usvplan: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 2;
+}

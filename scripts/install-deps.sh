@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that usvplan's build, tests and benchmarks need.
+# Idempotent: safe to run again; nothing is downloaded from outside Debian's archive.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake pkg-config git
+  # core libraries (DESIGN.md, "Dependencies")
+  libeigen3-dev libboost-dev libnanoflann-dev libyaml-cpp-dev nlohmann-json3-dev
+  libcli11-dev libfmt-dev libspdlog-dev
+  # pictures
+  libcairo2-dev
+  # real data: NetCDF currents (ncgen makes test files), Shapefiles, projections, GSHHS coast
+  libnetcdf-dev netcdf-bin libshp-dev libproj-dev proj-data python-cartopy-data
+  # OMPL: benchmark peer
+  libompl-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # sanitizers and fuzzing
+  clang libclang-rt-14-dev
+  # Python module
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # replay page browser test
+  chromium nodejs
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -q
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

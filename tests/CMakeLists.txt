@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test file per module (test_<module>.cpp); all link into one binary so adding a test is adding a file.
+file(GLOB USVPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(usvplan_tests ${USVPLAN_TEST_SOURCES})
+target_link_libraries(usvplan_tests PRIVATE usvplan GTest::gtest_main usvplan_options)
+target_compile_definitions(usvplan_tests PRIVATE
+  USVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  USVPLAN_CLI="$<TARGET_FILE:usvplan_cli>")
+add_dependencies(usvplan_tests usvplan_cli)
+gtest_discover_tests(usvplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
