@@ -35,6 +35,11 @@ find_package(Threads REQUIRED)
 # Warnings and sanitizers apply to our own targets only.
 add_library(usvplan_options INTERFACE)
 target_compile_options(usvplan_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# GCC 12's maybe-uninitialized fires inside Boost.Geometry templates at -O3 (false positives in
+# rescale_policy.hpp): keep it a warning, not an error, so a Release -Werror build stays honest.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(usvplan_options INTERFACE -Wno-error=maybe-uninitialized)
+endif()
 if(USVPLAN_WERROR)
   target_compile_options(usvplan_options INTERFACE -Werror)
 endif()
@@ -82,7 +87,15 @@ if(USVPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(USVPLAN_WITH_PYTHON)
+  # Build against Debian's interpreter (its NumPy and pytest come from Debian packages), not
+  # whatever python3 comes first on PATH.
+  if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python3 COMPONENTS Interpreter Development)
+  if(Python3_FOUND AND NOT DEFINED PYTHON_EXECUTABLE)
+    set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})  # pybind11's own interpreter lookup
+  endif()
   find_package(pybind11 CONFIG QUIET)
   if(pybind11_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
     add_subdirectory(python)

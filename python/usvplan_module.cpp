@@ -1,0 +1,274 @@
+// The Python module: usvplan from Python, with NumPy arrays. The same library calls as the CLI,
+// so the same seed gives the same figures; the GIL is released while planning and simulating.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "usvplan/core/error.hpp"
+#include "usvplan/cost/sailing_time.hpp"
+#include "usvplan/global/planner.hpp"
+#include "usvplan/io/plan_json.hpp"
+#include "usvplan/io/scenario_loader.hpp"
+#include "usvplan/io/sim_json.hpp"
+#include "usvplan/sim/simulator.hpp"
+
+namespace py = pybind11;
+using namespace usvplan;
+
+namespace {
+
+/// nlohmann::json -> Python objects via the json module (simple and exact: the text is ours).
+py::object jsonToPython(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
+
+Vec2 toVec2(const py::object& o, const char* what) {
+  auto seq = o.cast<std::vector<double>>();
+  if (seq.size() != 2) throw py::value_error(std::string(what) + ": expected (x, y)");
+  return {seq[0], seq[1]};
+}
+
+py::array_t<double> pointsToArray(const std::vector<Vec2>& pts) {
+  py::array_t<double> a({static_cast<py::ssize_t>(pts.size()), static_cast<py::ssize_t>(2)});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    m(static_cast<py::ssize_t>(i), 0) = pts[i].x;
+    m(static_cast<py::ssize_t>(i), 1) = pts[i].y;
+  }
+  return a;
+}
+
+struct PyPlanResult {
+  PlanResult result;
+  std::uint64_t seed{0};
+};
+
+struct PySimResult {
+  SimResult result;
+  std::shared_ptr<const Scenario> scenario;
+};
+
+Scenario withOverrides(const Scenario& s, const py::object& start, const py::object& goal) {
+  std::optional<Vec2> st, gl;
+  if (!start.is_none()) st = toVec2(start, "start");
+  if (!goal.is_none()) gl = toVec2(goal, "goal");
+  if (!st && !gl) return s;
+  return s.withStartGoal(st, gl);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(usvplan, m) {
+  m.doc() = R"doc(usvplan: current-aware, COLREGs-aware path planning and simulation for unmanned surface vessels.
+
+Load a scenario, plan a global route, simulate a voyage:
+
+    import usvplan
+    s = usvplan.load_scenario("scenarios/scene1-currents.yaml")
+    r = usvplan.plan(s, planner="coc-rrtstar", seed=1)
+    print(r.sailing_time, r.path.shape)
+    sim = usvplan.simulate(s, global_planner="coc-rrtstar", local="proposed", seed=1)
+    print(sim.reached_goal, sim.collisions, sim.trajectory["x"][:5])
+
+Units are SI (m, s, m/s, rad); x east, y north; angles counter-clockwise from east.
+Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].velocity").)doc";
+
+  // InputError (bad input) -> ValueError; other usvplan errors -> RuntimeError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const InfeasibleError& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+
+  py::class_<Scenario, std::shared_ptr<Scenario>>(m, "Scenario", "A validated scenario (format 1, docs/scenario-format.md).")
+      .def_static(
+          "from_dict",
+          [](const py::dict& d, const std::string& base_dir) {
+            // JSON is a subset of YAML, so the dict goes through the very same loader and validation.
+            const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
+            return std::make_shared<Scenario>(loadScenarioFromString(text, base_dir, "<dict>"));
+          },
+          py::arg("d"), py::arg("base_dir") = ".",
+          "Builds a scenario from a dict with the keys of a scenario file; relative file names resolve against base_dir.\n"
+          "Raises ValueError naming the key path when the dict is not a valid scenario.")
+      .def_property_readonly("name", [](const Scenario& s) { return s.name; })
+      .def_property_readonly("description", [](const Scenario& s) { return s.description; })
+      .def_property_readonly("bounds", [](const Scenario& s) {
+        return py::make_tuple(py::make_tuple(s.bounds.min.x, s.bounds.min.y), py::make_tuple(s.bounds.max.x, s.bounds.max.y));
+      }, "((xmin, ymin), (xmax, ymax)) in m")
+      .def_property_readonly("start", [](const Scenario& s) { return py::make_tuple(s.start.position.x, s.start.position.y); })
+      .def_property_readonly("start_heading", [](const Scenario& s) { return s.start.heading; }, "rad, counter-clockwise from east")
+      .def_property_readonly("goal", [](const Scenario& s) { return py::make_tuple(s.goal.position.x, s.goal.position.y); })
+      .def_property_readonly("goal_tolerance", [](const Scenario& s) { return s.goal.tolerance; })
+      .def_property_readonly("vessel_speed", [](const Scenario& s) { return s.vessel.speed; }, "still-water speed, m/s")
+      .def_property_readonly("islands", [](const Scenario& s) {
+        py::list out;
+        for (const auto& p : s.islands.polygons()) out.append(pointsToArray(p));
+        return out;
+      }, "real island outlines, a list of (N, 2) arrays")
+      .def_property_readonly("inflated_islands", [](const Scenario& s) {
+        py::list out;
+        for (const auto& p : s.inflated_islands.polygons()) out.append(pointsToArray(p));
+        return out;
+      }, "eq. 2 outlines the planners avoid, a list of (N, 2) arrays")
+      .def_property_readonly("ships", [](const Scenario& s) {
+        py::list out;
+        for (const auto& sh : s.ships) out.append(sh.name);
+        return out;
+      }, "names of the threat ships")
+      .def(
+          "current",
+          [](const Scenario& s, py::array_t<double, py::array::forcecast> x, py::array_t<double, py::array::forcecast> y, double t) {
+            if (x.ndim() != y.ndim() || x.size() != y.size()) throw py::value_error("current: x and y must have the same shape");
+            std::vector<py::ssize_t> shape(x.shape(), x.shape() + x.ndim());
+            shape.push_back(2);
+            py::array_t<double> out(shape);
+            const double* px = x.data();
+            const double* py_ = y.data();
+            double* po = out.mutable_data();
+            for (py::ssize_t i = 0; i < x.size(); ++i) {
+              const Vec2 c = s.current->at({px[i], py_[i]}, t);
+              po[2 * i] = c.x;
+              po[2 * i + 1] = c.y;
+            }
+            return out;
+          },
+          py::arg("x"), py::arg("y"), py::arg("t") = 0.0,
+          "Water velocity (m/s) at positions x, y (arrays of one shape, m) and time t (s): an array of shape x.shape + (2,).")
+      .def("__repr__", [](const Scenario& s) {
+        return "<usvplan.Scenario '" + s.name + "': " + std::to_string(s.islands.size()) + " islands, " +
+               std::to_string(s.ships.size()) + " ships>";
+      });
+
+  m.def(
+      "load_scenario", [](const std::string& path) { return std::make_shared<Scenario>(loadScenario(path)); },
+      py::arg("path"), "Reads and validates a scenario file. Raises ValueError naming the file and key path when it is invalid.");
+
+  py::class_<PyPlanResult>(m, "PlanResult", "The result of usvplan.plan().")
+      .def_property_readonly("planner", [](const PyPlanResult& r) { return r.result.planner; })
+      .def_property_readonly("seed", [](const PyPlanResult& r) { return r.seed; })
+      .def_property_readonly("feasible", [](const PyPlanResult& r) { return r.result.feasible; })
+      .def_property_readonly("path", [](const PyPlanResult& r) { return pointsToArray(r.result.path); }, "(N, 2) float64 array of [x, y], m")
+      .def_property_readonly("path_length", [](const PyPlanResult& r) { return r.result.path_length; }, "eq. 4, m")
+      .def_property_readonly("sailing_time", [](const PyPlanResult& r) { return r.result.sailing_time; }, "eq. 6, s (inf when infeasible)")
+      .def_property_readonly("compute_time", [](const PyPlanResult& r) { return r.result.compute_time; }, "CPU s")
+      .def_property_readonly("iterations", [](const PyPlanResult& r) { return r.result.iterations; })
+      .def_property_readonly("tree_size", [](const PyPlanResult& r) { return r.result.tree_size; })
+      .def_property_readonly("message", [](const PyPlanResult& r) { return r.result.message; })
+      .def("to_dict", [](const PyPlanResult& r) {
+        nlohmann::json j = planResultToJson(r.result);
+        j["seed"] = r.seed;
+        return jsonToPython(j);
+      }, "The same record as `usvplan plan --json`.")
+      .def("__repr__", [](const PyPlanResult& r) {
+        return "<usvplan.PlanResult " + r.result.planner + (r.result.feasible ? " feasible" : " infeasible") +
+               ", sailing_time=" + std::to_string(r.result.sailing_time) + " s>";
+      });
+
+  m.def(
+      "plan",
+      [](const Scenario& scenario, const std::string& planner, std::uint64_t seed, std::optional<std::uint64_t> iterations,
+         std::optional<double> time_limit, const py::object& start, const py::object& goal) {
+        const Scenario s = withOverrides(scenario, start, goal);
+        auto p = makeGlobalPlanner(planner, s.params);
+        PlanRequest request = PlanRequest::fromScenario(s);
+        request.budget.iterations = iterations;
+        request.budget.time_limit = time_limit;
+        PyPlanResult out;
+        out.seed = seed;
+        {
+          py::gil_scoped_release release;
+          Rng rng(seed);
+          out.result = p->plan(request, rng);
+        }
+        return out;
+      },
+      py::arg("scenario"), py::arg("planner") = "coc-rrtstar", py::arg("seed") = 1, py::arg("iterations") = py::none(),
+      py::arg("time_limit") = py::none(), py::arg("start") = py::none(), py::arg("goal") = py::none(),
+      R"doc(Plans a global route.
+
+planner: astar, astar-bspline, astar-time, rrt, rrtstar, coc-rrtstar, reference, ompl-rrtstar, ...
+seed: the same seed gives the same path, bit for bit (and the same as `usvplan plan --seed`).
+iterations / time_limit: the budget (CPU s); None = the planner's documented default.
+start / goal: (x, y) overriding the scenario's.
+Returns a PlanResult (.path is an (N, 2) array). Raises ValueError for bad input.)doc");
+
+  py::class_<PySimResult>(m, "SimResult", "The result of usvplan.simulate().")
+      .def_property_readonly("reached_goal", [](const PySimResult& r) { return r.result.reached_goal; })
+      .def_property_readonly("collisions", [](const PySimResult& r) { return r.result.collisions; })
+      .def_property_readonly("path_length", [](const PySimResult& r) { return r.result.path_length; }, "distance sailed, m")
+      .def_property_readonly("sailing_time", [](const PySimResult& r) { return r.result.sailing_time; }, "s")
+      .def_property_readonly("compute_time", [](const PySimResult& r) { return r.result.compute_time; }, "CPU s, global + local")
+      .def_property_readonly("seed", [](const PySimResult& r) { return r.result.seed; })
+      .def_property_readonly("trajectory", [](const PySimResult& r) {
+        // A structured array: columns by name (traj["x"]) and one record per control step.
+        py::list names, formats;
+        for (const char* n : {"t", "x", "y", "heading", "u", "r"}) {
+          names.append(n);
+          formats.append("<f8");
+        }
+        py::dict spec;
+        spec["names"] = names;
+        spec["formats"] = formats;
+        const py::dtype dt = py::dtype::from_args(spec);
+        py::array out(dt, std::vector<py::ssize_t>{static_cast<py::ssize_t>(r.result.trajectory.size())});
+        static_assert(sizeof(TrajectorySample) == 6 * sizeof(double));
+        if (!r.result.trajectory.empty())
+          std::memcpy(out.mutable_data(), r.result.trajectory.data(), r.result.trajectory.size() * sizeof(TrajectorySample));
+        return out;
+      }, "structured array with fields t, x, y, heading, u, r (s, m, m, rad, m/s, rad/s)")
+      .def_property_readonly("global_path", [](const PySimResult& r) {
+        return pointsToArray(r.result.global_paths.empty() ? std::vector<Vec2>{} : r.result.global_paths.front());
+      }, "the first global plan, (N, 2)")
+      .def_property_readonly("encounters", [](const PySimResult& r) {
+        return jsonToPython(simResultToJson(r.result, r.scenario.get())["encounters"]);
+      }, "a list of dicts: ship, type, cpa, t_cpa, side, compliant, reason")
+      .def("to_dict", [](const PySimResult& r) { return jsonToPython(simResultToJson(r.result, r.scenario.get())); },
+           "The same record as `usvplan simulate --json`.");
+
+  m.def(
+      "simulate",
+      [](const Scenario& scenario, const std::string& global_planner, const std::string& local, std::uint64_t seed,
+         std::optional<std::uint64_t> iterations, const py::object& start, const py::object& goal) {
+        auto s = std::make_shared<const Scenario>(withOverrides(scenario, start, goal));
+        SimRequest req;
+        req.scenario = s.get();
+        req.global_planner = global_planner;
+        req.local_planner = local;
+        req.seed = seed;
+        req.global_budget.iterations = iterations;
+        PySimResult out;
+        out.scenario = s;
+        {
+          py::gil_scoped_release release;
+          out.result = usvplan::simulate(req);
+        }
+        return out;
+      },
+      py::arg("scenario"), py::arg("global_planner") = "coc-rrtstar", py::arg("local") = "proposed", py::arg("seed") = 1,
+      py::arg("iterations") = py::none(), py::arg("start") = py::none(), py::arg("goal") = py::none(),
+      R"doc(Simulates a voyage: global plan, then the local planner every control step, with live traffic and current.
+
+local: none, dwa, dwa-colregs, dwa-dstar, proposed.
+Returns a SimResult (.trajectory is a structured array with fields t, x, y, heading, u, r).)doc");
+
+  m.def(
+      "leg_time",
+      [](const Scenario& s, const py::object& a, const py::object& b, double t0) {
+        return legTime(*s.current, toVec2(a, "a"), toVec2(b, "b"), s.vessel.speed, t0);
+      },
+      py::arg("scenario"), py::arg("a"), py::arg("b"), py::arg("t0") = 0.0,
+      "Sailing time (s, eq. 6) of the straight leg a -> b starting at t0, holding the track in the current; inf when infeasible.");
+
+  m.def("global_planners", &globalPlannerNames, "Names accepted by plan(planner=...).");
+  m.def("local_planners", &localPlannerNames, "Names accepted by simulate(local=...).");
+}

@@ -1,0 +1,155 @@
+"""The Python module: same results as the CLI, arrays of the documented shapes, errors as exceptions."""
+import json
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import usvplan
+
+
+def run_cli(cli, *args):
+    out = subprocess.run([cli, *map(str, args)], capture_output=True, text=True, check=False)
+    return out
+
+
+def test_load_scenario_reads_scene1(scenes):
+    s = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
+    assert s.name == "scene1-currents"
+    assert len(s.islands) == 14
+    assert s.start == (-430.0, -346.0)
+    assert s.islands[0].shape[1] == 2 and s.islands[0].dtype == np.float64
+
+
+def test_bad_file_raises_value_error_with_key_path(tmp_path, scenes):
+    text = (scenes / "scene2-ships.yaml").read_text().replace("speed: 10.0", "speed: -1.0", 1)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text)
+    with pytest.raises(ValueError, match=r"vessel\.speed"):
+        usvplan.load_scenario(str(bad))
+
+
+def test_from_dict_validates_like_the_loader():
+    d = {
+        "format": 1, "name": "tiny", "bounds": [[0, 0], [100, 100]],
+        "start": {"position": [10, 10], "heading": 0.0},
+        "goal": {"position": [90, 90], "tolerance": 5.0},
+        "vessel": {"speed": 5.0, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
+        "current": {"uniform": [1.0, 0.0]},
+    }
+    s = usvplan.Scenario.from_dict(d)
+    assert s.name == "tiny"
+    np.testing.assert_allclose(s.current(np.array([50.0]), np.array([50.0])), [[1.0, 0.0]])
+    d["ships"] = [{"name": "A", "radius": 2.0, "start": [0, 0]}]
+    with pytest.raises(ValueError, match=r"ships\[0\]"):
+        usvplan.Scenario.from_dict(d)
+
+
+def test_current_is_vectorised(scenes):
+    s = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
+    x, y = np.meshgrid(np.linspace(-400, 400, 7), np.linspace(-300, 300, 5))
+    c = s.current(x, y)
+    assert c.shape == (5, 7, 2)
+    assert c.dtype == np.float64
+    single = s.current(np.array([x[2, 3]]), np.array([y[2, 3]]))
+    np.testing.assert_array_equal(single[0], c[2, 3])
+    assert np.all(np.isfinite(c)) and np.max(np.hypot(c[..., 0], c[..., 1])) > 0.1
+
+
+@pytest.mark.parametrize("planner,extra", [("astar", []), ("coc-rrtstar", ["--iterations", "600"])])
+def test_plan_equals_cli_json(cli, scenes, planner, extra):
+    path = scenes / "scene1-currents.yaml"
+    s = usvplan.load_scenario(str(path))
+    iters = int(extra[1]) if extra else None
+    r = usvplan.plan(s, planner=planner, seed=7, iterations=iters)
+    out = run_cli(cli, "plan", path, "--planner", planner, "--seed", 7, *extra, "--json", "-")
+    assert out.returncode == 0, out.stderr
+    j = json.loads(out.stdout)
+    assert r.feasible and j["feasible"]
+    assert r.path.shape == (len(j["path"]), 2) and r.path.dtype == np.float64
+    np.testing.assert_array_equal(r.path, np.array(j["path"]))
+    assert r.path_length == j["path_length"]
+    assert r.sailing_time == j["sailing_time"]
+    assert r.iterations == j["iterations"]
+    d = r.to_dict()
+    assert d["path"] == j["path"] and d["planner"] == planner
+
+
+def test_infeasible_plan_is_reported_not_raised():
+    d = {
+        "format": 1, "name": "river", "bounds": [[0, 0], [200, 100]],
+        "start": {"position": [10, 50], "heading": 0.0},
+        "goal": {"position": [190, 50], "tolerance": 5.0},
+        "vessel": {"speed": 5.0, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
+        "current": {"uniform": [-8.0, 0.0]},
+    }
+    r = usvplan.plan(usvplan.Scenario.from_dict(d), planner="astar-time")
+    assert not r.feasible
+    assert r.sailing_time == float("inf") or not np.isfinite(r.sailing_time)
+    assert r.message
+
+
+def test_unknown_planner_raises_value_error(scenes):
+    s = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
+    with pytest.raises(ValueError, match="unknown global planner"):
+        usvplan.plan(s, planner="dijkstra-magic")
+    with pytest.raises(ValueError):
+        usvplan.plan(s, planner="astar", start=(0.0, 0.0, 1.0))
+
+
+def test_simulate_equals_cli_json(cli, scenes, tmp_path):
+    path = scenes / "scene2-ships.yaml"
+    s = usvplan.load_scenario(str(path))
+    r = usvplan.simulate(s, global_planner="astar", local="none", seed=3)
+    out = run_cli(cli, "simulate", path, "--global", "astar", "--local", "none", "--seed", 3, "--json", "-")
+    j = json.loads(out.stdout)
+    assert out.returncode == (0 if j["reached_goal"] else 1), out.stderr
+    traj = r.trajectory
+    assert traj.dtype.names == ("t", "x", "y", "heading", "u", "r")
+    assert traj.shape == (len(j["trajectory"]),)
+    np.testing.assert_array_equal(np.column_stack([traj[n] for n in traj.dtype.names]), np.array(j["trajectory"]))
+    assert r.collisions == j["collisions"]
+    assert r.reached_goal == j["reached_goal"]
+    assert r.path_length == j["path_length"]
+    assert isinstance(r.encounters, list) and all("ship" in e for e in r.encounters)
+    assert [e["ship"] for e in r.encounters] == [e["ship"] for e in j["encounters"]]
+
+
+def test_parallel_threads_give_the_same_results(scenes):
+    s = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
+    seeds = [1, 2, 3, 4]
+    sequential = [usvplan.plan(s, planner="coc-rrtstar", seed=k, iterations=400).path for k in seeds]
+    parallel = [None] * 4
+
+    def work(i):
+        parallel[i] = usvplan.plan(s, planner="coc-rrtstar", seed=seeds[i], iterations=400).path
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(sequential, parallel):
+        np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(sequential[0], sequential[1])
+
+
+def test_leg_time_closed_form_and_asymmetry(scenes):
+    d = {
+        "format": 1, "name": "u", "bounds": [[0, 0], [1000, 1000]],
+        "start": {"position": [10, 10], "heading": 0.0}, "goal": {"position": [900, 10], "tolerance": 5.0},
+        "vessel": {"speed": 10.0, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
+        "current": {"uniform": [0.0, 6.0]},
+    }
+    s = usvplan.Scenario.from_dict(d)
+    assert usvplan.leg_time(s, (0, 0), (800, 0)) == pytest.approx(800 / 8.0, rel=1e-9)
+    s1 = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
+    a, b = (-200.0, 100.0), (200.0, 100.0)
+    assert abs(usvplan.leg_time(s1, a, b) - usvplan.leg_time(s1, b, a)) > 0.1
+
+
+def test_help_reads_well():
+    assert "seed" in usvplan.plan.__doc__ and "PlanResult" in usvplan.plan.__doc__
+    assert "structured array" in usvplan.simulate.__doc__
+    assert "coc-rrtstar" in usvplan.global_planners()
