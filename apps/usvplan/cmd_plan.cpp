@@ -1,6 +1,244 @@
-// usvplan plan: placeholder until the command lands (registers nothing).
+// usvplan plan SCENARIO [--planner NAME[,NAME...]] [--seed N] [--iterations N] [--time-limit S]
+//                       [--start x,y] [--goal x,y] [--json F|-] [--gap] [--tree] [--svg F] [--png F]
+// Plans with one or more global planners (each from a fresh generator seeded with --seed, so a
+// planner's result does not depend on the others listed) and reports DESIGN.md's JSON record
+// per planner: one object for one planner, an array for several. Exit 1 when any planner finds
+// no feasible path, 2 for bad input.
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "commands.hpp"
+#include "usvplan/core/error.hpp"
+#include "usvplan/core/params.hpp"
+#include "usvplan/cost/sailing_time.hpp"
+#include "usvplan/global/planner.hpp"
+#include "usvplan/io/plan_json.hpp"
+#include "usvplan/io/plot.hpp"
+#include "usvplan/io/scenario_loader.hpp"
 
 namespace usvplan::cli {
-Runner registerPlan(CLI::App&) { return {}; }
+namespace {
+
+using nlohmann::json;
+
+struct PlanOptions {
+  std::string scenario;
+  std::string planners{"coc-rrtstar"};
+  std::uint64_t seed{1};
+  std::optional<std::uint64_t> iterations;
+  std::optional<double> time_limit;
+  std::string start, goal;
+  std::string json;
+  std::string svg, png;
+  bool gap{false};
+  bool tree{false};
+};
+
+/// "x,y" in metres; anything else is bad input naming the option.
+Vec2 parsePoint(const std::string& text, const char* option) {
+  const auto bad = [&] {
+    return InputError("", option, fmt::format("expected x,y in metres (e.g. -430,-346), got '{}'", text));
+  };
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) throw bad();
+  auto number = [&](const std::string& s) {
+    if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw bad();
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) throw bad();
+    return v;
+  };
+  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
+}
+
+std::vector<std::string> splitNames(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name.empty()) throw InputError("", "--planner", fmt::format("empty planner name in '{}'", list));
+    names.push_back(name);
+  }
+  if (names.empty()) throw InputError("", "--planner", "no planner named");
+  return names;
+}
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// FNV-1a, 64 bits: a stable key across runs and machines (std::hash promises neither).
+struct Fnv1a {
+  std::uint64_t h{0xcbf29ce484222325ull};
+  void add(const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+    h = (h ^ 0xff) * 0x100000001b3ull;  // separator, so ("ab","c") != ("a","bc")
+  }
+};
+
+/// The reference planner's result for this scenario file, start, goal and parameters, cached
+/// under out/.cache/ (it takes seconds; the key hashes everything it depends on).
+PlanResult referenceResult(const std::string& scenario_file, const Scenario& s, const PlanRequest& base) {
+  Fnv1a key;
+  key.add("usvplan reference cache 1");
+  key.add(readFile(scenario_file));
+  key.add(fmt::format("{:.17g},{:.17g}>{:.17g},{:.17g}~{:.17g}@{:.17g}", base.start.x, base.start.y, base.goal.x,
+                      base.goal.y, base.goal_tolerance, base.t0));
+  for (const ParamInfo& p : parameterTable()) key.add(fmt::format("{}={:.17g}", p.name, s.params.*(p.member)));
+  const std::filesystem::path dir = "out/.cache";
+  const std::filesystem::path file = dir / fmt::format("reference-{:016x}.json", key.h);
+
+  PlanResult r;
+  r.planner = "reference";
+  if (std::ifstream in(file); in) {
+    const json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (j.is_object() && j.contains("feasible") && j.contains("sailing_time") && j["feasible"].is_boolean()) {
+      r.feasible = j["feasible"].get<bool>();
+      r.sailing_time = j["sailing_time"].is_number() ? j["sailing_time"].get<double>() : kInfinity;
+      if (!r.feasible || std::isfinite(r.sailing_time)) return r;
+    }
+  }
+  Rng rng(0);  // the reference draws nothing; a fixed generator keeps the cache honest anyway
+  r = makeGlobalPlanner("reference", s.params)->plan(base, rng);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (std::ofstream out(file); !ec && out) {
+    out << planResultToJson(r).dump() << '\n';
+  } else {
+    std::cerr << "usvplan: warning: cannot write the reference cache " << file.string() << '\n';
+  }
+  return r;
+}
+
+std::string fixed(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
+
+void printSummary(const Scenario& s, const PlanOptions& o, const std::vector<PlanResult>& results,
+                  const std::vector<std::optional<double>>& gaps) {
+  std::cout << fmt::format("{}: ({}, {}) -> ({}, {}), seed {}\n", s.name, s.start.position.x, s.start.position.y,
+                           s.goal.position.x, s.goal.position.y, o.seed);
+  if (o.time_limit)
+    std::cout << fmt::format("time limit {} s CPU: results depend on this machine's speed, not only on the seed\n",
+                             *o.time_limit);
+  std::cout << fmt::format("{:<22} {:>8} {:>10} {:>10} {:>10} {:>10} {:>8}{}\n", "planner", "feasible", "length_m",
+                           "sailing_s", "compute_s", "iterations", "nodes", o.gap ? "      gap" : "");
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const PlanResult& r = results[i];
+    std::string gap;
+    if (o.gap) gap = gaps[i] ? fmt::format(" {:>+8.2f}%", 100.0 * *gaps[i]) : fmt::format(" {:>9}", "-");
+    std::cout << fmt::format("{:<22} {:>8} {:>10} {:>10} {:>10} {:>10} {:>8}{}\n", r.planner, r.feasible ? "yes" : "no",
+                             fixed(r.path_length, 1), fixed(r.sailing_time, 2), fixed(r.compute_time, 3), r.iterations,
+                             r.tree_size, gap);
+  }
+}
+
+int runPlan(const PlanOptions& o) {
+  // Everything the user typed is checked before any planning starts.
+  const std::optional<Vec2> start = o.start.empty() ? std::nullopt : std::optional(parsePoint(o.start, "--start"));
+  const std::optional<Vec2> goal = o.goal.empty() ? std::nullopt : std::optional(parsePoint(o.goal, "--goal"));
+  if (o.iterations && *o.iterations == 0) throw InputError("", "--iterations", "must be at least 1");
+  if (o.time_limit && !(*o.time_limit > 0.0 && std::isfinite(*o.time_limit)))
+    throw InputError("", "--time-limit", "must be a positive number of seconds");
+  const std::vector<std::string> names = splitNames(o.planners);
+
+  const Scenario scenario = loadScenario(o.scenario).withStartGoal(start, goal);
+  std::vector<std::unique_ptr<GlobalPlanner>> planners;
+  for (const std::string& n : names) planners.push_back(makeGlobalPlanner(n, scenario.params));
+
+  PlanRequest request = PlanRequest::fromScenario(scenario);
+  request.budget.iterations = o.iterations;
+  request.budget.time_limit = o.time_limit;
+  request.record_tree = o.tree;
+
+  std::vector<PlanResult> results;
+  for (auto& planner : planners) {
+    Rng rng(o.seed);
+    results.push_back(planner->plan(request, rng));
+  }
+
+  std::vector<std::optional<double>> gaps(results.size());
+  if (o.gap) {
+    std::optional<PlanResult> reference;
+    for (const PlanResult& r : results)
+      if (r.planner == "reference" && !o.iterations && !o.time_limit) reference = r;
+    if (!reference) reference = referenceResult(o.scenario, scenario, PlanRequest::fromScenario(scenario));
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i].feasible && reference->feasible && reference->sailing_time > 0.0)
+        gaps[i] = results[i].sailing_time / reference->sailing_time - 1.0;
+  }
+
+  json records = json::array();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    json j = planResultToJson(results[i]);
+    j["seed"] = o.seed;
+    j["scenario"] = scenario.name;
+    j["scenario_file"] = o.scenario;
+    j["start"] = pointToJson(scenario.start.position);
+    j["goal"] = pointToJson(scenario.goal.position);
+    if (o.time_limit) j["time_limit"] = *o.time_limit;
+    if (o.gap) j["optimality_gap"] = gaps[i] ? json(*gaps[i]) : json(nullptr);
+    records.push_back(std::move(j));
+  }
+  const json out = records.size() == 1 ? records.front() : records;
+  if (o.json == "-") {
+    std::cout << out.dump(2) << '\n';
+  } else {
+    printSummary(scenario, o, results, gaps);
+    if (!o.json.empty()) {
+      std::ofstream file(o.json);
+      if (!file) throw InputError("", "--json", "cannot open " + o.json + " for writing");
+      file << out.dump(2) << '\n';
+      if (!file) throw InputError("", "--json", "could not write " + o.json);
+    }
+  }
+  if (!o.svg.empty() || !o.png.empty()) drawPlanPictures(scenario, results, o.svg, o.png);
+
+  int code = 0;
+  for (const PlanResult& r : results)
+    if (!r.feasible) {
+      std::cerr << "usvplan: " << r.planner << ": no feasible path: " << r.message << '\n';
+      code = 1;
+    }
+  return code;
+}
+
+}  // namespace
+
+Runner registerPlan(CLI::App& app) {
+  auto* sub = app.add_subcommand("plan", "Plan a global path with one or more planners");
+  auto opt = std::make_shared<PlanOptions>();
+  sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
+  std::string known;
+  for (const auto& n : globalPlannerNames()) known += (known.empty() ? "" : ", ") + n;
+  sub->add_option("--planner", opt->planners, "Planner name, or several comma-separated (" + known + ")")
+      ->capture_default_str();
+  sub->add_option("--seed", opt->seed, "Random seed: the same seed gives the same plan")->capture_default_str();
+  sub->add_option("--iterations", opt->iterations, "Iteration / expansion budget (default: the planner's)");
+  sub->add_option("--time-limit", opt->time_limit, "CPU-time budget in s (the run then depends on the machine)");
+  sub->add_option("--start", opt->start, "Start position x,y in metres (default: the scenario's)");
+  sub->add_option("--goal", opt->goal, "Goal position x,y in metres (default: the scenario's)");
+  sub->add_option("--json", opt->json, "Write the result as JSON to F ('-': to stdout, instead of the summary)");
+  sub->add_flag("--gap", opt->gap, "Add optimality_gap = sailing_time / reference sailing time - 1 (reference cached in out/.cache/)");
+  sub->add_flag("--tree", opt->tree, "Record the sampling planners' tree edges (JSON \"tree\", pictures)");
+  sub->add_option("--svg", opt->svg, "Draw the plans into an SVG picture");
+  sub->add_option("--png", opt->png, "Draw the plans into a PNG picture");
+  return [opt]() { return runPlan(*opt); };
+}
+
 }  // namespace usvplan::cli

@@ -1,6 +1,143 @@
-// usvplan simulate: placeholder until the command lands (registers nothing).
+// usvplan simulate SCENARIO [--global NAME] [--local NAME] [--seed N] [--iterations N]
+//                           [--start x,y] [--goal x,y] [--json F|-] [--csv F|-] [--svg F] [--png F] [--html F]
+// Runs one simulation (docs/simulation.md): global plan, line-of-sight guidance, local planner,
+// vessel model, ships, live current, replanning; writes DESIGN.md's JSON record, the trajectory
+// as CSV and pictures. Exit 0 when the goal was reached, 1 when not, 2 for bad input.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
 #include "commands.hpp"
+#include "usvplan/core/error.hpp"
+#include "usvplan/io/scenario_loader.hpp"
+#include "usvplan/io/sim_json.hpp"
+#include "usvplan/io/sim_plot.hpp"
+#include "usvplan/sim/simulator.hpp"
 
 namespace usvplan::cli {
-Runner registerSimulate(CLI::App&) { return {}; }
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string global{"coc-rrtstar"};
+  std::string local{"proposed"};
+  std::uint64_t seed{1};
+  std::optional<std::uint64_t> iterations;
+  std::string start, goal;
+  std::string json, csv, svg, png, html;
+};
+
+/// "x,y" in metres; anything else is bad input naming the option.
+Vec2 parsePoint(const std::string& text, const char* option) {
+  const auto bad = [&] {
+    return InputError("", option, fmt::format("expected x,y in metres (e.g. -430,-346), got '{}'", text));
+  };
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) throw bad();
+  const auto number = [&](const std::string& s) {
+    if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw bad();
+    errno = 0;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) throw bad();
+    return v;
+  };
+  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
+}
+
+/// Writes `text` to file `name`, or to stdout for "-".
+void writeText(const std::string& name, const char* option, const std::string& text) {
+  if (name == "-") {
+    std::cout << text;
+    std::cout.flush();
+    return;
+  }
+  std::ofstream out(name, std::ios::binary);
+  if (!out) throw InputError("", option, fmt::format("cannot write '{}'", name));
+  out << text;
+  if (!out) throw InputError("", option, fmt::format("error while writing '{}'", name));
+}
+
+std::string summary(const SimResult& r) {
+  std::string s = fmt::format("{} / {} (seed {}, {} model): {}\n", r.global_planner, r.local_planner, r.seed,
+                              r.vessel_model, r.message);
+  if (r.global_paths.empty()) return s;
+  s += fmt::format("  sailed {:.1f} m in {:.2f} s (plan: {:.1f} m, {:.2f} s); {} collision(s); {} replan(s)\n",
+                   r.path_length, r.sailing_time, r.first_plan.path_length, r.first_plan.sailing_time, r.collisions,
+                   r.replans);
+  s += fmt::format("  CPU: global {:.3f} s, local {:.3f} s\n", r.global_compute_time, r.local_compute_time);
+  for (const CollisionEvent& e : r.collision_events)
+    s += fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
+  for (const EncounterRecord& e : r.encounters)
+    s += fmt::format("  {}: CPA {:.1f} m at t = {:.1f} s, passed on own {}\n", e.ship, e.cpa, e.t_cpa, e.side);
+  return s;
+}
+
+int run(const SimulateOptions& o) {
+  if (o.json == "-" && o.csv == "-") throw InputError("", "--csv", "only one of --json and --csv can go to stdout (-)");
+  const Scenario loaded = loadScenario(o.scenario);
+  const std::optional<Vec2> start = o.start.empty() ? std::nullopt : std::optional(parsePoint(o.start, "--start"));
+  const std::optional<Vec2> goal = o.goal.empty() ? std::nullopt : std::optional(parsePoint(o.goal, "--goal"));
+  const Scenario scenario = (start || goal) ? loaded.withStartGoal(start, goal) : loaded;
+
+  SimRequest req;
+  req.scenario = &scenario;
+  req.global_planner = o.global;
+  req.local_planner = o.local;
+  req.seed = o.seed;
+  if (o.iterations) {
+    if (*o.iterations == 0) throw InputError("", "--iterations", "must be at least 1");
+    req.global_budget.iterations = *o.iterations;
+  }
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  if (progress)
+    req.progress = [](double t, double limit) { std::cerr << fmt::format("\r\33[2Ksimulating: t = {:.0f} / {:.0f} s", t, limit) << std::flush; };
+
+  const SimResult result = simulate(req);
+  if (progress) std::cerr << "\r\33[2K" << std::flush;
+
+  if (!o.json.empty()) writeText(o.json, "--json", simResultToJson(result, &scenario).dump(2) + "\n");
+  if (!o.csv.empty()) {
+    std::ostringstream csv;
+    writeTrajectoryCsv(result, csv);
+    writeText(o.csv, "--csv", csv.str());
+  }
+  if (!o.svg.empty() || !o.png.empty()) drawSimulationPictures(scenario, result, o.svg, o.png);
+  if (!o.html.empty()) writeReplayHtml(scenario, result, o.html);
+  // The human summary goes where the data does not.
+  (o.json == "-" || o.csv == "-" ? std::cerr : std::cout) << summary(result);
+  return result.reached_goal ? 0 : 1;
+}
+
+}  // namespace
+
+Runner registerSimulate(CLI::App& app) {
+  auto opts = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Simulate a voyage: global plan, local planner, ships, current");
+  sub->add_option("scenario", opts->scenario, "scenario file (YAML, format 1)")->required();
+  sub->add_option("--global", opts->global, "global planner (see `usvplan plan --help`)")->capture_default_str();
+  sub->add_option("--local", opts->local, "local planner: none, dwa, dwa-colregs, dwa-dstar, proposed")
+      ->capture_default_str();
+  sub->add_option("--seed", opts->seed, "random seed: same seed, same run")->capture_default_str();
+  sub->add_option("--iterations", opts->iterations, "global planner's iteration budget (default: the planner's)");
+  sub->add_option("--start", opts->start, "start position x,y in metres (replaces the scenario's)");
+  sub->add_option("--goal", opts->goal, "goal position x,y in metres (replaces the scenario's)");
+  sub->add_option("--json", opts->json, "write the result as JSON to F (- for stdout)");
+  sub->add_option("--csv", opts->csv, "write the trajectory t,x,y,heading,u,r as CSV to F (- for stdout)");
+  sub->add_option("--svg", opts->svg, "draw the run as SVG");
+  sub->add_option("--png", opts->png, "draw the run as PNG");
+  sub->add_option("--html", opts->html, "write a self-contained HTML replay");
+  return [opts] { return run(*opts); };
+}
+
 }  // namespace usvplan::cli

@@ -14,5 +14,6 @@ Runner registerCheck(CLI::App& app);
 Runner registerPlan(CLI::App& app);
 Runner registerSimulate(CLI::App& app);
 Runner registerBench(CLI::App& app);
+Runner registerVessel(CLI::App& app);
 
 }  // namespace usvplan::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add(&usvplan::cli::registerPlan);
   add(&usvplan::cli::registerSimulate);
   add(&usvplan::cli::registerBench);
+  add(&usvplan::cli::registerVessel);
 
   try {
     app.parse(argc, argv);

@@ -19,6 +19,8 @@ const std::vector<ParamInfo>& parameterTable() {
       {"uniform_ratio", &P::uniform_ratio, 0, 1, "share of uniform samples mixed into SOCMFSample (probabilistic completeness)"},
       {"rrt_iterations", &P::rrt_iterations, 1, 1e8, "default iteration budget of rrt, rrtstar and coc-rrtstar", true},
       {"rrtstar_gamma", &P::rrtstar_gamma, 0, 1e7, "RRT* neighbour-radius constant gamma; 0 = derived from the free area"},
+      {"tree_sublength", &P::tree_sublength, 0.1, 1e4, "m, sub-leg length of coc-rrtstar's in-tree sailing times (eq. 6)"},
+      {"polish_rounds", &P::polish_rounds, 0, 1000, "rounds per scale of coc-rrtstar's downhill vertex moves on the best path", true},
       {"grid_resolution", &P::grid_resolution, 0.1, 1e4, "m, cell size of astar and astar-time"},
       {"time_directions", &P::time_directions, 8, 64, "neighbourhood of astar-time: 8, 16 or 32 directions", true},
       {"reference_resolution", &P::reference_resolution, 0.1, 1e4, "m, lattice spacing of the reference solver"},

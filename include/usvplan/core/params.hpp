@@ -20,9 +20,11 @@ struct PlannerParams {
   double current_limit{9.0};       ///< 2·B_s, m/s: OCConstraints rejects where |c| exceeds it
   double constraint_samples{8};    ///< e: OCConstraints' random probes per new node
   double goal_bias{0.1};           ///< Algorithm 2: probability of returning the goal
-  double uniform_ratio{0.3};       ///< share of uniform samples mixed into SOCMFSample
+  double uniform_ratio{0.5};       ///< share of uniform samples mixed into SOCMFSample (docs/coc-rrtstar.md)
   double rrt_iterations{3000};     ///< default iteration budget of rrt / rrtstar / coc-rrtstar
   double rrtstar_gamma{0};         ///< RRT* neighbour-radius constant; 0 = from the map's free area
+  double tree_sublength{10};       ///< m, sub-leg length of coc-rrtstar's in-tree sailing times (eq. 6)
+  double polish_rounds{1};         ///< coc-rrtstar: rounds per scale of moving path vertices downhill in sailing time
   // --- grid planners ---
   double grid_resolution{5};       ///< m, astar / astar-time cell size
   double time_directions{32};      ///< astar-time neighbourhood (16 or 32)

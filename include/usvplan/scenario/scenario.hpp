@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "usvplan/core/params.hpp"
 #include "usvplan/core/vec2.hpp"
@@ -57,10 +58,19 @@ struct Scenario {
   ObstacleMap inflated_islands;  ///< eq. 2 outlines: planning
   ShipTraffic ships;
   std::optional<GeoOrigin> origin;
+  /// The UTC instant of t = 0 (seconds since 1970-01-01T00:00:00Z) when real data (a NetCDF
+  /// time axis, AIS reports, a start_time key) fixed it; see docs/real-data.md.
+  std::optional<double> start_utc;
+  /// One line each: what the loader decided about real data (variables chosen, polygons
+  /// clipped, holes dropped, reports skipped), for `usvplan check` to show.
+  std::vector<std::string> notes;
   PlannerParams params;
 
   /// Copy with another start/goal (CLI --start/--goal); validated by the loader's rules.
   Scenario withStartGoal(std::optional<Vec2> start, std::optional<Vec2> goal) const;
+  /// Why `p` cannot be a start or goal (outside `bounds`, inside an inflated island), or ""
+  /// when it can. The loader and withStartGoal share this rule.
+  std::string placementProblem(Vec2 p) const;
 };
 
 }  // namespace usvplan

@@ -2,6 +2,7 @@
 // The simulator: clock, own ship, traffic, live current, global + local planner, replanning,
 // swept collision detection, metrics and an event log. Replaces the paper's Unity simulation.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,13 @@ struct SimRequest {
   std::string local_planner{"proposed"};
   std::uint64_t seed{1};
   PlanBudget global_budget;  ///< default: the planner's default
+  /// When set, sail this path (start ... goal) instead of planning at t = 0: a saved plan, or a
+  /// test's exact track. first_plan then reports planner "given" with its eq. 4/eq. 6 figures;
+  /// replanning (if any) still uses global_planner.
+  std::optional<std::vector<Vec2>> global_path;
+  /// Called about once per simulated second with (t, sim_time_limit); for a progress line.
+  /// Must not influence the run (it only sees the clock).
+  std::function<void(double t, double t_limit)> progress;
 };
 
 struct TrajectorySample {
@@ -32,12 +40,19 @@ struct CollisionEvent {
   Vec2 position;
 };
 
+/// One line of the run's event log: replans (and why), failed replans, collisions, arrival.
+struct SimEvent {
+  double t{0};
+  std::string what;
+};
+
 struct EncounterRecord {
   std::string ship;
   std::string type;      ///< head-on, crossing-give-way, crossing-stand-on, overtaking, overtaken, none
   double cpa{0};         ///< m, closest distance between hulls' centres over the run
   double t_cpa{0};       ///< s, when it happened
   std::string side;      ///< which side of own ship the other passed: port / starboard / ahead / astern
+  double bearing{0};     ///< rad, relative bearing of the other ship off the own bow at the CPA (CCW +)
   bool compliant{true};
   std::string reason;    ///< why not compliant (empty when compliant)
 };
@@ -52,13 +67,19 @@ struct SimResult {
   double compute_time{0};         ///< CPU s: global + local
   double global_compute_time{0};  ///< CPU s
   double local_compute_time{0};   ///< CPU s
-  int replans{0};
+  int replans{0};          ///< successful replans (each adds to global_paths)
+  int failed_replans{0};   ///< replans that found no feasible path (the old path was kept)
   std::vector<TrajectorySample> trajectory;
   std::vector<EncounterRecord> encounters;
   std::vector<CollisionEvent> collision_events;
   std::vector<std::vector<Vec2>> global_paths;  ///< first plan, then each replan
   PlanResult first_plan;
-  std::vector<std::pair<std::string, double>> closest_ship_distance;  ///< per ship, m
+  /// Per ship, m: the smallest hull-to-hull gap over the run (centre distance minus both radii;
+  /// negative while hulls overlap).
+  std::vector<std::pair<std::string, double>> closest_ship_distance;
+  std::vector<double> replan_times;  ///< s, when each successful replan happened
+  std::string vessel_model;          ///< "kinematic" or "3dof"
+  std::vector<SimEvent> events;      ///< the event log, in time order
   std::string message;
 };
 

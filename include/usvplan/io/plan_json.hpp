@@ -1,0 +1,24 @@
+#pragma once
+// A global plan as JSON (the `usvplan plan --json` contract of DESIGN.md): planner, feasible,
+// path, path_length, sailing_time, compute_time, iterations, tree_size, message, the planner's
+// extra figures and, when it was recorded, the tree. JSON has no infinity: a non-finite number
+// (an infeasible plan's +inf sailing time) is written as null.
+#include <nlohmann/json.hpp>
+
+#include "usvplan/global/planner.hpp"
+
+namespace usvplan {
+
+struct PlanJsonOptions {
+  /// Write compute_time. Off, two runs with the same seed give identical text.
+  bool timings{true};
+};
+
+nlohmann::json planResultToJson(const PlanResult& result, const PlanJsonOptions& options = {});
+
+/// [x, y].
+nlohmann::json pointToJson(Vec2 p);
+/// A finite number, or null.
+nlohmann::json numberOrNull(double x);
+
+}  // namespace usvplan

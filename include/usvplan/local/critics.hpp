@@ -1,0 +1,149 @@
+#pragma once
+// DWA critics (Nav2 DWB's shape; docs/local-planners.md). Each critic is prepared once per
+// control cycle with every candidate (the ones earlier critics vetoed are marked), then scores
+// each surviving candidate: a benefit >= 0 (higher is better), or kVeto to drop it. The planner
+// normalises each weighted critic's scores over the survivors (score / sum of scores), so the
+// weights alpha, beta, gamma of eq. 16 compare unit-free shares, whatever the units or scale.
+#include <string>
+#include <vector>
+
+#include "usvplan/local/colregs.hpp"
+#include "usvplan/local/dwa.hpp"
+
+namespace usvplan {
+
+/// What one critic tells the later ones during a cycle (reset every cycle). The COLREGs filter
+/// sets `course` when a rule dictates where to steer: the avoidance course of a give-way ship,
+/// or the held course of a stand-on ship; the heading critic then aims along it.
+struct DwaHints {
+  bool has_course{false};
+  double course{0};  ///< rad, course over ground to aim along
+};
+
+class Critic {
+ public:
+  static constexpr double kVeto = -1.0;
+  virtual ~Critic() = default;
+  virtual const char* name() const = 0;
+  /// Eq. 16's weight; 0 for a pure filter (its scores only veto).
+  virtual double weight() const { return 0.0; }
+  virtual void prepare(const LocalContext& /*ctx*/, const std::vector<Candidate>& /*candidates*/, DwaHints& /*hints*/) {}
+  virtual double score(const Candidate& c) const = 0;
+  /// After the choice: add what this critic did to the decision's note (may add nothing).
+  virtual void debrief(const Candidate& /*chosen*/, std::string& /*note*/) const {}
+};
+
+/// H of eq. 16: pi - |angle between the course over ground at the rollout's end and the bearing
+/// from there to the target| (the classic DWA heading term, crab-aware). The target is the
+/// lookahead point pushed along the line of sight by the rollouts' reach, so a rollout longer
+/// than the lookahead distance is not scored as overshooting it. With a course hint (COLREGs)
+/// the score is pi - |angle between the end course and the hinted course|.
+class HeadingCritic final : public Critic {
+ public:
+  explicit HeadingCritic(double weight) : weight_(weight) {}
+  const char* name() const override { return "heading"; }
+  double weight() const override { return weight_; }
+  void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
+  double score(const Candidate& c) const override;
+
+ private:
+  double weight_;
+  Vec2 target_;
+  bool use_course_{false};
+  double course_{0};
+};
+
+/// V of eq. 16: the commanded surge speed.
+class VelocityCritic final : public Critic {
+ public:
+  explicit VelocityCritic(double weight) : weight_(weight) {}
+  const char* name() const override { return "velocity"; }
+  double weight() const override { return weight_; }
+  double score(const Candidate& c) const override;
+
+ private:
+  double weight_;
+};
+
+/// D of eq. 16: clearance of the rollout to the nearest obstacle (inflated islands, ships'
+/// hulls moved along their velocity), capped at params.dwa_dist_cap.
+class DistCritic final : public Critic {
+ public:
+  DistCritic(double weight, double cap) : weight_(weight), cap_(cap) {}
+  const char* name() const override { return "dist"; }
+  double weight() const override { return weight_; }
+  double score(const Candidate& c) const override;
+
+ private:
+  double weight_, cap_;
+};
+
+/// D* of eqs. 18-19 (reading in docs/local-planners.md): every obstacle i in play has the speed
+/// factor psi_i = sum_j V_j / (V_i + sum_j V_j) (1 for an island, in [1/2, 1) for a moving ship);
+/// a sample's score is its smallest speed-weighted clearance min_i psi_i * d_i, capped at
+/// params.dwa_dist_cap. A fast ship at 30 m thus counts like an island at 15 m or less.
+class DStarCritic final : public Critic {
+ public:
+  DStarCritic(double weight, double cap) : weight_(weight), cap_(cap) {}
+  const char* name() const override { return "dstar"; }
+  double weight() const override { return weight_; }
+  void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
+  double score(const Candidate& c) const override;
+  /// psi per ctx.ships entry after prepare (0 for ships not in play).
+  const std::vector<double>& speedFactors() const { return psi_; }
+
+ private:
+  double weight_, cap_;
+  bool islands_in_play_{false};
+  std::vector<double> psi_;
+};
+
+/// The admissibility veto (Fox et al.'s admissible velocities, DESIGN.md "Eq. 16"): a sample is
+/// dropped when its rollout touches an inflated island or comes within the hull radii of a
+/// ship, or when at the rollout's end it could neither stop (u^2 / 2 max_accel) nor turn away
+/// (u / max_yaw_rate) before the nearest island or a closing ship.
+class AdmissibilityCritic final : public Critic {
+ public:
+  const char* name() const override { return "admissibility"; }
+  void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
+  double score(const Candidate& c) const override;
+
+ private:
+  const LocalContext* ctx_{nullptr};
+  double max_accel_{1}, max_yaw_rate_{1};
+};
+
+/// The COLREGs filter (eq. 17, Rules 8, 13-17; docs/local-planners.md). Latches each ship's
+/// encounter type (EncounterLatch) and keeps only the samples its rule allows. A sample
+/// "passes clear" of a ship when its rollout and the straight continuation from the rollout's
+/// end stay at least dcpa_safe from it (for head-on: with the ship on our port side).
+///  - head-on / crossing give-way: samples that pass clear or turn to starboard
+///    (r < -turn_tolerance: eq. 17's r_i - w_c dt); for a crossing, none that crosses ahead of
+///    the other ship's bow (Rule 15). While the present course does not pass clear, the heading
+///    critic is told to aim along the avoidance course: the smallest alteration to starboard
+///    that does (Rules 8, 16: substantial, early action). A port turn is allowed only when it
+///    still passes clear (returning to the path).
+///  - crossing stand-on / overtaken: keep course and speed: only the sample nearest to
+///    (held speed, yaw rate that steers back to the held heading), until Rule 17(b) applies;
+///    then act: an avoidance course, for a crossing to starboard only (Rule 17(c)).
+///  - overtaking: keep clear: samples that pass clear, an avoidance course on either side.
+/// Each constraint is applied only when it leaves a survivor (Rule 2(b): the rules give way to
+/// avoiding immediate danger); a relaxed constraint is named in the note. Give-way duties to
+/// one ship suspend course-keeping for another.
+class ColregsCritic final : public Critic {
+ public:
+  explicit ColregsCritic(const PlannerParams& params);
+  const char* name() const override { return "colregs"; }
+  void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
+  double score(const Candidate& c) const override;
+  void debrief(const Candidate& chosen, std::string& note) const override;
+  const EncounterLatch& latch() const { return latch_; }
+
+ private:
+  EncounterLatch latch_;
+  const std::vector<Candidate>* candidates_{nullptr};
+  std::vector<char> keep_;
+  std::string note_;
+};
+
+}  // namespace usvplan

@@ -1,0 +1,12 @@
+# usvplan scenario (format 1); an encounter of the local-planner suite (docs/local-planners.md).
+# Own ship sails east along y = 0 at 10 m/s from (-400, 0): it is at x = -400 + 10 t.
+format: 1
+name: two-ships-standon-giveway
+description: "Two ships: a port crossing (stand on) at t = 40 s, then a starboard crossing (give way) at t = 55 s."
+bounds: [[-500, -500], [500, 500]]
+start: {position: [-400, 0], heading: 0.0}
+goal: {position: [400, 0], tolerance: 10.0}
+vessel: {speed: 10.0, max_yaw_rate: 0.8, max_accel: 2.0, max_yaw_accel: 1.6, radius: 3.0}
+ships:
+  - {name: TS1, radius: 5.0, start: [0.0, 200.0], velocity: [0.000, -5.000]}  # from port, (0, 0) at t = 40 s
+  - {name: TS2, radius: 5.0, start: [150.0, -275.0], velocity: [0.000, 5.000]}  # from starboard, (150, 0) at t = 55 s

@@ -1,0 +1,143 @@
+// The grid A* planners (docs/global-planners-grid.md):
+//  * astar          the paper's A*: 8-connected grid, shortest distance, current ignored, the raw
+//                   grid path (collinear vertices dropped); its time is then measured in the current.
+//  * astar-bspline  the paper's "A* with B-spline curve": the astar path smoothed by a clamped
+//                   cubic B-spline, refitted where the curve would touch an inflated island.
+//  * astar-time     current-aware: the same grid with 16/32 directions minimising sailing time
+//                   (eq. 6), then polished continuously in sailing time.
+#include <fmt/format.h>
+
+#include "bspline.hpp"
+#include "factories.hpp"
+#include "grid.hpp"
+#include "usvplan/cost/sailing_time.hpp"
+
+namespace usvplan::detail {
+namespace {
+
+/// Runs the paper's distance A* and leaves the raw path (collinear vertices dropped) in `path`.
+/// Returns false when `result` is final (infeasible or trivial).
+bool distanceAStar(PlanResult& result, const PlanRequest& req, const PlannerParams& params, const Stopwatch& clock,
+                   std::vector<Vec2>& path) {
+  if (!beginGridPlan(result, req, clock)) return false;
+  const double h = params.grid_resolution;
+  Lattice lattice(*req.scenario, h, req.t0, "planner.grid_resolution");
+  SearchSpec spec;
+  spec.moves = latticeMoves(8, h);
+  spec.cost = LegCost::Distance;
+  spec.budget = req.budget;
+  spec.clock = &clock;
+  SearchOutcome o = latticeSearch(req, lattice, spec);
+  result.iterations = o.expansions;
+  result.tree_size = o.generated;
+  result.tree = std::move(o.tree);
+  if (!o.found()) {
+    failGridResult(result, req, stopMessage(o, req, lattice), clock);
+    return false;
+  }
+  path = dropCollinear(o.path);
+  result.extra.emplace_back("lattice_cells", lattice.cells());
+  return true;
+}
+
+class AStarPlanner final : public GlobalPlanner {
+ public:
+  explicit AStarPlanner(const PlannerParams& p) : params_(p) {}
+  std::string name() const override { return "astar"; }
+  PlanResult plan(const PlanRequest& req, Rng&) override {
+    const Stopwatch clock;
+    PlanResult r;
+    r.planner = name();
+    std::vector<Vec2> path;
+    if (distanceAStar(r, req, params_, clock, path)) finishGridResult(r, req, std::move(path), clock);
+    return r;
+  }
+
+ private:
+  PlannerParams params_;
+};
+
+class AStarBSplinePlanner final : public GlobalPlanner {
+ public:
+  explicit AStarBSplinePlanner(const PlannerParams& p) : params_(p) {}
+  std::string name() const override { return "astar-bspline"; }
+  PlanResult plan(const PlanRequest& req, Rng&) override {
+    const Stopwatch clock;
+    PlanResult r;
+    r.planner = name();
+    std::vector<Vec2> grid_path;
+    if (!distanceAStar(r, req, params_, clock, grid_path)) return r;
+    const SmoothedRoute smooth = smoothWithBSpline(grid_path, req.scenario->inflated_islands, kSampleSpacing);
+    r.extra.emplace_back("astar_length", pathLength(grid_path));
+    r.extra.emplace_back("refits", smooth.refits);
+    r.extra.emplace_back("repeated_control_points", smooth.repeated_points);
+    finishGridResult(r, req, smooth.path, clock);
+    if (smooth.fell_back && r.feasible)
+      r.message = "the B-spline could not be kept off the islands: returned the astar polyline";
+    return r;
+  }
+
+ private:
+  static constexpr double kSampleSpacing = 2.0;  ///< m between curve samples
+  PlannerParams params_;
+};
+
+class AStarTimePlanner final : public GlobalPlanner {
+ public:
+  explicit AStarTimePlanner(const PlannerParams& p) : params_(p) {
+    checkDirections(p.time_directions, "planner.time_directions");
+  }
+  std::string name() const override { return "astar-time"; }
+  PlanResult plan(const PlanRequest& req, Rng&) override {
+    const Stopwatch clock;
+    PlanResult r;
+    r.planner = name();
+    if (!beginGridPlan(r, req, clock)) return r;
+    const Scenario& s = *req.scenario;
+    const double h = params_.grid_resolution;
+    Lattice lattice(s, h, req.t0, "planner.grid_resolution");
+    const SpeedBound bound = speedBound(s, req.t0);
+    SearchSpec spec;
+    spec.moves = latticeMoves(static_cast<int>(params_.time_directions), h);
+    spec.cost = LegCost::Time;
+    spec.heuristic_speed = bound.heuristic_speed;
+    spec.budget = req.budget;
+    spec.clock = &clock;
+    SearchOutcome o = latticeSearch(req, lattice, spec);
+    r.iterations = o.expansions;
+    r.tree_size = o.generated;
+    r.tree = std::move(o.tree);
+    if (!o.found()) {
+      failGridResult(r, req, stopMessage(o, req, lattice), clock);
+      return r;
+    }
+    // Polish: vertex spacing 40 m then 20 m, first step h / 2 (a lattice route is within about
+    // half a cell of its continuous optimum where it is straight).
+    PolishOptions opt;
+    opt.leg_levels = {40.0, 20.0};
+    opt.initial_step = 0.5 * h;
+    PolishReport pr;
+    std::vector<Vec2> route = polishRoute(req, o.path, opt, pr, &clock);
+    r.extra.emplace_back("time_lattice", pr.time_before);
+    r.extra.emplace_back("time_polished", pr.time_after);
+    r.extra.emplace_back("polish_gain", (pr.time_before - pr.time_after) / pr.time_before);
+    r.extra.emplace_back("polish_sweeps", pr.sweeps);
+    r.extra.emplace_back("time_to_tolerance", timeToTolerance(req, route));
+    r.extra.emplace_back("current_max", bound.current_max);
+    finishGridResult(r, req, std::move(route), clock);
+    return r;
+  }
+
+ private:
+  PlannerParams params_;
+};
+
+}  // namespace
+
+std::unique_ptr<GlobalPlanner> makeAStar(const PlannerParams& p) { return std::make_unique<AStarPlanner>(p); }
+std::unique_ptr<GlobalPlanner> makeAStarBSpline(const PlannerParams& p) {
+  return std::make_unique<AStarBSplinePlanner>(p);
+}
+std::unique_ptr<GlobalPlanner> makeAStarTime(const PlannerParams& p) { return std::make_unique<AStarTimePlanner>(p); }
+
+}  // namespace usvplan::detail

@@ -1,0 +1,58 @@
+// The three sampling planners as parts plugged into one loop (sampling_planner.hpp).
+//   rrt:         LaValle 1998, distance cost, stops at the first path into the goal region.
+//   rrtstar:     Karaman & Frazzoli 2011, distance cost, the paper's RRT* baseline.
+//   coc-rrtstar: the paper's Algorithms 1-3 with sailing-time cost (docs/coc-rrtstar.md).
+#include <cmath>
+
+#include "coc_rrtstar.hpp"
+#include "factories.hpp"
+#include "sampling_planner.hpp"
+
+namespace usvplan::detail {
+namespace {
+
+SamplingParts uniformDistanceParts(const PlanRequest& r, const PlannerParams& p) {
+  SamplingParts parts;
+  parts.sampler = std::make_unique<UniformGoalSampler>(r.scenario->bounds, p.goal_bias);
+  parts.cost = std::make_unique<DistanceCost>();
+  return parts;
+}
+
+}  // namespace
+
+std::unique_ptr<GlobalPlanner> makeRrt(const PlannerParams& p) {
+  SamplingPlannerSpec spec;
+  spec.name = "rrt";
+  spec.optimise = false;
+  spec.make_parts = [p](const PlanRequest& r) { return uniformDistanceParts(r, p); };
+  return std::make_unique<SamplingPlanner>(std::move(spec), p);
+}
+
+std::unique_ptr<GlobalPlanner> makeRrtStar(const PlannerParams& p) {
+  SamplingPlannerSpec spec;
+  spec.name = "rrtstar";
+  spec.optimise = true;
+  spec.make_parts = [p](const PlanRequest& r) { return uniformDistanceParts(r, p); };
+  return std::make_unique<SamplingPlanner>(std::move(spec), p);
+}
+
+std::unique_ptr<GlobalPlanner> makeCocRrtStar(const PlannerParams& p) {
+  SamplingPlannerSpec spec;
+  spec.name = "coc-rrtstar";
+  spec.optimise = true;
+  spec.make_parts = [p](const PlanRequest& r) {
+    SamplingParts parts;
+    parts.sampler = std::make_unique<SocmfSampler>(*r.scenario, p);
+    parts.constraint = std::make_unique<OcConstraints>(*r.scenario->current, p);
+    parts.cost = std::make_unique<SailingTimeCost>(*r.scenario, p.tree_sublength);
+    return parts;
+  };
+  const int rounds = static_cast<int>(std::lround(p.polish_rounds));
+  spec.post_process = [step = p.step, rounds](std::vector<Vec2>& path, const PlanRequest& r,
+                                              std::vector<std::pair<std::string, double>>& extra) {
+    polishInSailingTime(path, r, step, rounds, extra);
+  };
+  return std::make_unique<SamplingPlanner>(std::move(spec), p);
+}
+
+}  // namespace usvplan::detail

@@ -1,0 +1,134 @@
+#pragma once
+// One RRT / RRT* loop with pluggable parts, OMPL-style: a Sampler proposes q_rand, a
+// StateConstraint may veto q_new, and a LegCost prices a leg in the direction of travel. rrt,
+// rrtstar and coc-rrtstar are this loop with different parts (see rrt.cpp):
+//
+//   rrt          uniform + goal bias, no constraint, distance, stops at the first path
+//   rrtstar      uniform + goal bias, no constraint, distance, ChooseParent + Rewire
+//   coc-rrtstar  SOCMFSample, OCConstraints, sailing time, ChooseParent + Rewire, any-time,
+//                then the best path is polished in sailing time (coc_rrtstar.hpp)
+//
+// The loop is Algorithm 1 of the paper (Karaman & Frazzoli's RRT* for rrtstar): Sample, Nearest,
+// Steer by p, CollisionFree(q_near, q_new) on the inflated islands, the constraint, then
+// ChooseParent among the nodes within r = min(gamma sqrt(log n / n), M) and Rewire them. Costs
+// are asymmetric: ChooseParent prices neighbour -> q_new, Rewire prices q_new -> neighbour. An
+// infeasible leg (+inf) is never connected.
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rrt_tree.hpp"
+#include "usvplan/core/rng.hpp"
+#include "usvplan/global/planner.hpp"
+
+namespace usvplan::detail {
+
+/// What the parts may read about the search in progress.
+struct SearchView {
+  const PlanningTree& tree;
+  const PlanRequest& request;
+  /// Clock (s) on arrival at a node: request.t0 plus the node's cost when the cost is sailing
+  /// time, request.t0 otherwise. Time-varying fields are read at this time.
+  std::function<double(int)> clock;
+};
+
+class Sampler {
+ public:
+  virtual ~Sampler() = default;
+  virtual Vec2 sample(const SearchView& view, Rng& rng) = 0;
+};
+
+class StateConstraint {
+ public:
+  virtual ~StateConstraint() = default;
+  /// False rejects q_new before it is connected (Algorithm 1, step 8).
+  virtual bool accept(Vec2 q_new, const SearchView& view, Rng& rng) = 0;
+};
+
+class LegCost {
+ public:
+  virtual ~LegCost() = default;
+  /// Cost of the leg a -> b departing at clock t; +inf when the leg cannot be sailed.
+  virtual double leg(Vec2 a, Vec2 b, double t) const = 0;
+  /// Never more than leg(a, b, t) for any t: lets ChooseParent and Rewire skip hopeless legs.
+  virtual double lowerBound(Vec2 a, Vec2 b) const = 0;
+  /// True when the cost is seconds (the tree's costs then advance the clock).
+  virtual bool measuresTime() const = 0;
+};
+
+/// |b - a|, metres.
+class DistanceCost final : public LegCost {
+ public:
+  double leg(Vec2 a, Vec2 b, double) const override { return distance(a, b); }
+  double lowerBound(Vec2 a, Vec2 b) const override { return distance(a, b); }
+  bool measuresTime() const override { return false; }
+};
+
+/// Eq. 6 sailing time of the leg (cost/sailing_time.hpp), integrated with sub-legs of at most
+/// `sublength` m; lower bound |b - a| / (V + an upper bound of the current speed).
+class SailingTimeCost final : public LegCost {
+ public:
+  SailingTimeCost(const Scenario& scenario, double sublength);
+  double leg(Vec2 a, Vec2 b, double t) const override;
+  double lowerBound(Vec2 a, Vec2 b) const override { return std::sqrt((b - a).squaredNorm()) * inv_top_speed_; }
+  bool measuresTime() const override { return true; }
+
+ private:
+  const CurrentField& field_;
+  double speed_, sublength_, inv_top_speed_;
+};
+
+/// Upper bound of the current speed over the scenario's bounds: exact for eddy fields (the sum
+/// of the eddies' peak speeds plus the uniform part), a padded grid estimate otherwise.
+double currentSpeedBound(const Scenario& scenario, double t0);
+
+/// Goal with probability goal_bias, otherwise uniform over the bounds (rrt, rrtstar).
+class UniformGoalSampler final : public Sampler {
+ public:
+  UniformGoalSampler(Bounds bounds, double goal_bias) : bounds_(bounds), goal_bias_(goal_bias) {}
+  Vec2 sample(const SearchView& view, Rng& rng) override;
+
+ private:
+  Bounds bounds_;
+  double goal_bias_;
+};
+
+Vec2 uniformInBounds(const Bounds& b, Rng& rng);
+/// Area-uniform point in the disc of radius r about c.
+Vec2 uniformInDisc(Vec2 c, double r, Rng& rng);
+
+struct SamplingParts {
+  std::unique_ptr<Sampler> sampler;
+  std::unique_ptr<StateConstraint> constraint;  ///< may be null
+  std::unique_ptr<LegCost> cost;
+};
+
+/// Improves a finished path in place (coc-rrtstar's polish); may append figures to `extra`.
+using PathPostProcess = std::function<void(std::vector<Vec2>& path, const PlanRequest& request,
+                                           std::vector<std::pair<std::string, double>>& extra)>;
+
+struct SamplingPlannerSpec {
+  std::string name;
+  bool optimise{true};  ///< RRT* (ChooseParent + Rewire, any-time) vs RRT (first path)
+  std::function<SamplingParts(const PlanRequest&)> make_parts;
+  PathPostProcess post_process;  ///< may be empty
+};
+
+class SamplingPlanner final : public GlobalPlanner {
+ public:
+  SamplingPlanner(SamplingPlannerSpec spec, const PlannerParams& params) : spec_(std::move(spec)), params_(params) {}
+  std::string name() const override { return spec_.name; }
+  PlanResult plan(const PlanRequest& request, Rng& rng) override;
+
+ private:
+  SamplingPlannerSpec spec_;
+  PlannerParams params_;
+};
+
+/// RRT*'s gamma for a 2-D space (Karaman & Frazzoli 2011): 2 (1 + 1/2)^(1/2) (free area / pi)^(1/2),
+/// the free area being the bounds minus the inflated islands.
+double rrtStarGamma(const Scenario& scenario);
+
+}  // namespace usvplan::detail

@@ -1,0 +1,247 @@
+#include "usvplan/local/colregs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace usvplan {
+namespace {
+
+constexpr double kRad2Deg = 180.0 / kPi;
+/// Judge: the other ship counts as "ahead" / "astern" at the CPA within this of the bow / stern.
+constexpr double kAheadAsternSector = kPi / 8.0;
+
+const char* sideName(double relative_bearing) {
+  const double a = std::abs(relative_bearing);
+  if (a <= kAheadAsternSector) return "ahead";
+  if (a >= kPi - kAheadAsternSector) return "astern";
+  return relative_bearing > 0.0 ? "port" : "starboard";
+}
+
+bool standOnType(EncounterType t) { return t == EncounterType::CrossingStandOn || t == EncounterType::Overtaken; }
+
+/// Own ground velocity at sample i from finite differences (central inside, one-sided at the ends).
+Vec2 ownVelocity(const std::vector<EncounterSample>& s, std::size_t i) {
+  const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 < s.size() ? i + 1 : i;
+  const double dt = s[b].t - s[a].t;
+  return dt > 0.0 ? (s[b].own_position - s[a].own_position) / dt : Vec2{};
+}
+
+void addReason(ComplianceVerdict& v, const std::string& why) {
+  v.compliant = false;
+  v.reason += (v.reason.empty() ? "" : "; ") + why;
+}
+
+}  // namespace
+
+const char* encounterTypeName(EncounterType type) {
+  switch (type) {
+    case EncounterType::None: return "none";
+    case EncounterType::HeadOn: return "head-on";
+    case EncounterType::CrossingGiveWay: return "crossing-give-way";
+    case EncounterType::CrossingStandOn: return "crossing-stand-on";
+    case EncounterType::Overtaking: return "overtaking";
+    case EncounterType::Overtaken: return "overtaken";
+  }
+  return "none";
+}
+
+ColregsThresholds colregsThresholds(const PlannerParams& p) {
+  ColregsThresholds th;
+  th.range = p.colregs_range;
+  th.tcpa_max = p.colregs_tcpa_max;
+  th.dcpa_safe = p.colregs_dcpa_safe;
+  th.headon_sector = p.headon_sector;
+  th.overtaking_sector = p.overtaking_sector;
+  return th;
+}
+
+ClosestApproach closestApproach(Vec2 rel_position, Vec2 rel_velocity) {
+  const double w2 = rel_velocity.squaredNorm();
+  if (w2 < 1e-12) return {rel_position.norm(), 0.0};  // no relative motion: the range never changes
+  const double tcpa = -rel_position.dot(rel_velocity) / w2;
+  return {(rel_position + rel_velocity * tcpa).norm(), tcpa};
+}
+
+EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec2 own_velocity, Vec2 other_position,
+                                      Vec2 other_velocity, const ColregsThresholds& th) {
+  EncounterAssessment a;
+  EncounterGeometry& g = a.geometry;
+  const Vec2 rel = other_position - own_position;
+  const double speed = other_velocity.norm();
+  const double course = speed > 0.0 ? other_velocity.angle() : own_heading;
+  g.range = rel.norm();
+  g.relative_bearing = g.range > 0.0 ? angleDiff(rel.angle(), own_heading) : 0.0;
+  g.aspect = g.range > 0.0 ? angleDiff((-rel).angle(), course) : 0.0;
+  g.course_difference = angleDiff(course, own_heading);
+  g.cpa = closestApproach(rel, other_velocity - own_velocity);
+  g.risk = g.range <= th.range && g.cpa.dcpa < th.dcpa_safe && g.cpa.tcpa > 0.0 && g.cpa.tcpa < th.tcpa_max;
+
+  if (speed < th.min_ship_speed) {
+    a.sector_type = EncounterType::None;  // not under way: a static obstacle for the dist critics
+  } else if (std::abs(g.aspect) > th.sideSector()) {
+    a.sector_type = EncounterType::Overtaking;  // we are more than 22.5 deg abaft its beam (Rule 13(b))
+  } else if (std::abs(g.relative_bearing) > th.sideSector()) {
+    a.sector_type = EncounterType::Overtaken;
+  } else if (std::abs(g.relative_bearing) <= th.headon_sector &&
+             std::abs(wrapAngle(g.course_difference - kPi)) <= th.headon_sector) {
+    a.sector_type = EncounterType::HeadOn;  // ahead and on a (nearly) reciprocal course (Rule 14(b))
+  } else {
+    // Rule 15: a ship on our starboard side (dead ahead included: in doubt, give way).
+    a.sector_type = g.relative_bearing <= 0.0 ? EncounterType::CrossingGiveWay : EncounterType::CrossingStandOn;
+  }
+  a.type = g.risk ? a.sector_type : EncounterType::None;
+  return a;
+}
+
+EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec2 own_velocity, Vec2 other_position,
+                                      Vec2 other_velocity, const PlannerParams& params) {
+  return classifyEncounter(own_position, own_heading, own_velocity, other_position, other_velocity,
+                           colregsThresholds(params));
+}
+
+bool rule17bApplies(const ClosestApproach& cpa, double radii_sum, const ColregsThresholds& th) {
+  return cpa.tcpa > 0.0 && cpa.tcpa < th.standon_act_tcpa && cpa.dcpa < radii_sum + th.standon_act_margin;
+}
+
+bool encounterOver(const EncounterGeometry& g, const ColregsThresholds& th) {
+  return g.cpa.tcpa <= 0.0 || g.range > th.range;
+}
+
+const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t, Vec2 own_position,
+                                                 double own_heading, double own_speed, Vec2 own_velocity,
+                                                 Vec2 other_position, Vec2 other_velocity, double radii_sum) {
+  LatchedEncounter& e = latched_[ship];
+  const EncounterAssessment a =
+      classifyEncounter(own_position, own_heading, own_velocity, other_position, other_velocity, th_);
+  if (e.type != EncounterType::None && encounterOver(a.geometry, th_)) e = LatchedEncounter{};  // released
+  if (e.type == EncounterType::None && a.type != EncounterType::None) {
+    e.type = a.type;
+    e.t_latched = t;
+    e.held_heading = own_heading;
+    e.held_speed = own_speed;
+    e.acting = false;
+  }
+  if (standOnType(e.type) && !e.acting && rule17bApplies(a.geometry.cpa, radii_sum, th_)) e.acting = true;
+  e.last = a.geometry;
+  return e;
+}
+
+const LatchedEncounter* EncounterLatch::find(const std::string& ship) const {
+  auto it = latched_.find(ship);
+  return it == latched_.end() ? nullptr : &it->second;
+}
+
+ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double own_radius, double other_radius,
+                                 const ColregsThresholds& th) {
+  ComplianceVerdict v;
+  v.type = encounterTypeName(EncounterType::None);
+  if (s.size() < 2) {
+    v.reason = "too few samples to judge";
+    return v;
+  }
+  // Closest approach over the whole run, and the other ship's side of us there.
+  std::size_t i_cpa = 0;
+  v.cpa = distance(s[0].own_position, s[0].other_position);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const double d = distance(s[i].own_position, s[i].other_position);
+    if (d < v.cpa) v.cpa = d, i_cpa = i;
+  }
+  v.t_cpa = s[i_cpa].t;
+  const Vec2 rel_cpa = s[i_cpa].other_position - s[i_cpa].own_position;
+  const double bearing_cpa = rel_cpa.squaredNorm() > 0.0 ? angleDiff(rel_cpa.angle(), s[i_cpa].own_heading) : 0.0;
+  v.side = sideName(bearing_cpa);
+
+  // Latch as the planner does: the type at the first risk of collision, until the encounter is over.
+  std::size_t i_latch = s.size(), i_end = s.size() - 1;
+  EncounterType type = EncounterType::None;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const EncounterAssessment a = classifyEncounter(s[i].own_position, s[i].own_heading, ownVelocity(s, i),
+                                                    s[i].other_position, s[i].other_velocity, th);
+    if (type == EncounterType::None && a.type != EncounterType::None) type = a.type, i_latch = i;
+    if (type != EncounterType::None && i > i_latch && encounterOver(a.geometry, th)) {
+      i_end = i;
+      break;
+    }
+  }
+  v.type = encounterTypeName(type);
+  if (type == EncounterType::None) {
+    v.reason = "no risk of collision";
+    return v;  // nothing to comply with
+  }
+  const double held_heading = s[i_latch].own_heading, held_u = s[i_latch].own_u;
+  const std::size_t i_last = std::max(i_latch, std::min(i_end, std::max(i_cpa, i_latch)));
+  double max_port = 0.0, max_starboard = 0.0;  // heading deviations from the latched heading
+  for (std::size_t i = i_latch; i <= i_last; ++i) {
+    const double dev = angleDiff(s[i].own_heading, held_heading);
+    max_port = std::max(max_port, dev);
+    max_starboard = std::max(max_starboard, -dev);
+  }
+  const double radii = own_radius + other_radius;
+
+  switch (type) {
+    case EncounterType::HeadOn:
+    case EncounterType::CrossingGiveWay: {
+      if (max_starboard < th.min_apparent_turn)
+        addReason(v, fmt::format("no apparent starboard turn (largest {:.1f} deg)", max_starboard * kRad2Deg));
+      if (max_port > th.min_apparent_turn) addReason(v, fmt::format("turned to port by {:.1f} deg", max_port * kRad2Deg));
+      if (type == EncounterType::HeadOn && bearing_cpa <= 0.0) addReason(v, "did not pass port to port");
+      if (type == EncounterType::CrossingGiveWay) {
+        // Crossing its track line (its lateral side of us changes sign) while ahead of its bow.
+        for (std::size_t i = i_latch; i < i_last; ++i) {
+          const Vec2 d0 = s[i].other_velocity.normalized(), d1 = s[i + 1].other_velocity.normalized();
+          const Vec2 r0 = s[i].own_position - s[i].other_position, r1 = s[i + 1].own_position - s[i + 1].other_position;
+          const double l0 = r0.dot(d0.perp()), l1 = r1.dot(d1.perp());
+          if ((l0 > 0.0) == (l1 > 0.0)) continue;
+          const double f = l0 / (l0 - l1);
+          const double along = (1.0 - f) * r0.dot(d0) + f * r1.dot(d1);
+          if (along > 0.0) {
+            addReason(v, fmt::format("crossed ahead of its bow ({:.0f} m ahead) at t = {:.1f} s", along, s[i].t));
+            break;
+          }
+        }
+      }
+      if (v.cpa < th.min_passing_distance)
+        addReason(v, fmt::format("CPA {:.1f} m < {:.1f} m", v.cpa, th.min_passing_distance));
+      break;
+    }
+    case EncounterType::CrossingStandOn:
+    case EncounterType::Overtaken: {
+      std::size_t i_act = i_last + 1;
+      for (std::size_t i = i_latch; i <= i_last; ++i) {
+        const ClosestApproach cpa =
+            closestApproach(s[i].other_position - s[i].own_position, s[i].other_velocity - ownVelocity(s, i));
+        if (rule17bApplies(cpa, radii, th)) {
+          i_act = i;
+          break;
+        }
+      }
+      double worst_course = 0.0, worst_speed = 0.0;
+      for (std::size_t i = i_latch; i < i_act && i <= i_last; ++i) {
+        worst_course = std::max(worst_course, std::abs(angleDiff(s[i].own_heading, held_heading)));
+        worst_speed = std::max(worst_speed, std::abs(s[i].own_u - held_u));
+      }
+      if (worst_course > th.course_tolerance)
+        addReason(v, fmt::format("did not keep course before Rule 17(b) (off by {:.1f} deg)", worst_course * kRad2Deg));
+      if (worst_speed > th.speed_tolerance)
+        addReason(v, fmt::format("did not keep speed before Rule 17(b) (off by {:.2f} m/s)", worst_speed));
+      if (type == EncounterType::CrossingStandOn && i_act <= i_last) {
+        double port_after = 0.0;  // Rule 17(c): no turn to port for a ship on the port side
+        for (std::size_t i = i_act; i <= i_last; ++i)
+          port_after = std::max(port_after, angleDiff(s[i].own_heading, s[i_act].own_heading));
+        if (port_after > th.min_apparent_turn)
+          addReason(v, fmt::format("turned to port by {:.1f} deg under Rule 17(b)", port_after * kRad2Deg));
+      }
+      if (v.cpa <= radii) addReason(v, fmt::format("collision (CPA {:.1f} m)", v.cpa));
+      break;
+    }
+    case EncounterType::Overtaking:
+      if (v.cpa < th.min_passing_distance)
+        addReason(v, fmt::format("did not keep clear: CPA {:.1f} m < {:.1f} m", v.cpa, th.min_passing_distance));
+      break;
+    case EncounterType::None: break;
+  }
+  return v;
+}
+
+}  // namespace usvplan

@@ -1,0 +1,365 @@
+#include "usvplan/local/critics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace usvplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// m/s: below this the heading critic judges the bow, not the course over ground (a stopped
+/// vessel's course over ground is just the current).
+constexpr double kMinCourseSpeed = 0.5;
+/// s: a stand-on ship that has drifted off its held heading steers back over about this time.
+constexpr double kCourseHoldTime = 3.0;
+
+void addNote(std::string& note, const std::string& what) { note += (note.empty() ? "" : "; ") + what; }
+
+}  // namespace
+
+// ---------------------------------------------------------------- heading, velocity, dist
+
+void HeadingCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) {
+  use_course_ = hints.has_course;
+  course_ = hints.course;
+  double reach = 0.0;
+  for (const Candidate& c : candidates) reach = std::max(reach, distance(c.end().position, ctx.own.position));
+  const Vec2 los = ctx.lookahead - ctx.own.position;
+  const double l = los.norm();
+  target_ = l > 1e-9 ? ctx.own.position + los * ((l + reach) / l) : ctx.lookahead;
+}
+
+double HeadingCritic::score(const Candidate& c) const {
+  const VesselState& e = c.end();
+  const bool moving = e.u >= kMinCourseSpeed && c.end_ground_velocity.norm() >= kMinCourseSpeed;
+  const double course = moving ? c.end_ground_velocity.angle() : e.heading;
+  if (use_course_) return kPi - std::abs(angleDiff(course_, course));
+  const Vec2 to = target_ - e.position;
+  if (to.squaredNorm() < 1e-12) return kPi;
+  return kPi - std::abs(angleDiff(to.angle(), course));
+}
+
+double VelocityCritic::score(const Candidate& c) const { return std::max(0.0, c.cmd.u); }
+
+double DistCritic::score(const Candidate& c) const { return std::clamp(c.clearance(), 0.0, cap_); }
+
+// ---------------------------------------------------------------- D* (eqs. 18-19)
+
+void DStarCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints&) {
+  const std::size_t n = ctx.ships.size();
+  psi_.assign(n, 0.0);
+  // Obstacles "in play" (eq. 19's n): ships that some surviving sample passes within 2 cap of
+  // (psi >= 1/2, so farther ones cannot reach below the cap). Islands have V = 0: they add
+  // nothing to the sum and always have psi = 1.
+  std::vector<char> in_play(n, 0);
+  double sum_v = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Candidate& c : candidates)
+      if (!c.vetoed && i < c.ship_clearance.size() && c.ship_clearance[i] < 2.0 * cap_) in_play[i] = 1;
+    if (in_play[i]) sum_v += ctx.ships[i].velocity.norm();
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!in_play[i]) continue;
+    const double v = ctx.ships[i].velocity.norm();
+    psi_[i] = sum_v > 0.0 ? sum_v / (v + sum_v) : 1.0;  // eq. 19 (all static: psi = 1)
+  }
+}
+
+double DStarCritic::score(const Candidate& c) const {
+  double e = std::min(cap_, c.island_clearance);  // islands: psi = 1
+  for (std::size_t i = 0; i < psi_.size() && i < c.ship_clearance.size(); ++i)
+    if (psi_[i] > 0.0) e = std::min(e, psi_[i] * c.ship_clearance[i]);
+  return std::max(0.0, e);
+}
+
+// ---------------------------------------------------------------- admissibility
+
+void AdmissibilityCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>&, DwaHints&) {
+  ctx_ = &ctx;
+  max_accel_ = std::max(ctx.scenario->vessel.max_accel, 1e-9);
+  max_yaw_rate_ = std::max(ctx.scenario->vessel.max_yaw_rate, 1e-9);
+}
+
+double AdmissibilityCritic::score(const Candidate& c) const {
+  if (c.island_clearance <= 0.0) return kVeto;
+  for (double s : c.ship_clearance)
+    if (s <= 0.0) return kVeto;
+  // Beyond the horizon: the vessel must be able to stop or to turn away before what is ahead.
+  const double u = std::max(0.0, c.end().u);
+  const double escape = std::min(u * u / (2.0 * max_accel_), u / max_yaw_rate_);
+  if (c.end_island_clearance < escape) return kVeto;
+  const double horizon = c.horizon();
+  for (std::size_t i = 0; i < ctx_->ships.size() && i < c.end_ship_clearance.size(); ++i) {
+    if (c.end_ship_clearance[i] >= escape) continue;
+    const ObservedShip& ship = ctx_->ships[i];
+    const Vec2 rel = ship.position + ship.velocity * horizon - c.end().position;
+    if (rel.dot(ship.velocity - c.end_ground_velocity) < 0.0) return kVeto;  // still closing
+  }
+  return 0.0;
+}
+
+// ---------------------------------------------------------------- COLREGs (eq. 17)
+
+ColregsCritic::ColregsCritic(const PlannerParams& params) : latch_(colregsThresholds(params)) {}
+
+namespace {
+
+/// The avoidance course asks for this much more than dcpa_safe, so that the curved path the
+/// samples take toward it still passes clear.
+constexpr double kAvoidanceMargin = 1.2;
+constexpr double kAlterationStep = 2.0 * kPi / 180.0;  ///< rad, avoidance-course search step
+constexpr int kAlterationSteps = 75;                   ///< up to 150 deg
+
+/// Where and on which side a sample passes a ship: over the rollout, then from its end state
+/// in straight motion up to tcpa_max.
+struct Pass {
+  double distance{std::numeric_limits<double>::infinity()};  ///< m, centre to centre
+  double bearing{0};  ///< rad, the ship from our bow at the pass (> 0: on our port side)
+};
+
+Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_min, double tcpa_max) {
+  Pass p;
+  for (std::size_t k = 0; k < c.states.size(); ++k) {
+    const Vec2 rel = ship.position + ship.velocity * (c.rollout_dt * static_cast<double>(k)) - c.states[k].position;
+    const double d = rel.norm();
+    if (d < p.distance) p = {d, angleDiff(rel.angle(), c.states[k].heading)};
+  }
+  p.distance = std::min(p.distance, exact_min);  // exact between samples
+  const Vec2 rel = ship.position + ship.velocity * c.horizon() - c.end().position;
+  const Vec2 w = ship.velocity - c.end_ground_velocity;
+  const ClosestApproach cpa = closestApproach(rel, w);
+  if (cpa.tcpa > 0.0 && cpa.tcpa < tcpa_max && cpa.dcpa < p.distance)
+    p = {cpa.dcpa, angleDiff((rel + w * cpa.tcpa).angle(), c.end().heading)};
+  return p;
+}
+
+/// Own straight line (from `own` at ground velocity v) crosses the ship's track ahead of its
+/// bow within `horizon` seconds.
+bool straightCrossesAhead(Vec2 own, Vec2 v, const ObservedShip& ship, Vec2 ship_position, double horizon) {
+  const Vec2 d = ship.velocity.normalized(), n = d.perp();
+  if (d.squaredNorm() == 0.0) return false;
+  const Vec2 r0 = own - ship_position, w = v - ship.velocity;
+  const double wl = w.dot(n);
+  if (std::abs(wl) < 1e-9) return false;
+  const double t = -r0.dot(n) / wl;
+  return t > 0.0 && t < horizon && (r0 + w * t).dot(d) > 0.0;
+}
+
+/// The rollout, or its straight continuation up to tcpa_max, crosses the ship's track line
+/// ahead of its bow (Rule 15: the give-way ship shall avoid crossing ahead).
+bool crossesAhead(const Candidate& c, const ObservedShip& ship, double tcpa_max) {
+  const Vec2 d = ship.velocity.normalized(), n = d.perp();
+  if (d.squaredNorm() == 0.0) return false;
+  Vec2 prev = c.states[0].position - ship.position;
+  for (std::size_t k = 1; k < c.states.size(); ++k) {
+    const Vec2 rel = c.states[k].position - (ship.position + ship.velocity * (c.rollout_dt * static_cast<double>(k)));
+    const double l0 = prev.dot(n), l1 = rel.dot(n);
+    if ((l0 > 0.0) != (l1 > 0.0)) {
+      const double f = l0 == l1 ? 0.0 : l0 / (l0 - l1);
+      if ((prev + (rel - prev) * f).dot(d) > 0.0) return true;
+    }
+    prev = rel;
+  }
+  return straightCrossesAhead(c.end().position, c.end_ground_velocity, ship,
+                              ship.position + ship.velocity * c.horizon(), tcpa_max);
+}
+
+struct Duty {
+  std::size_t ship;
+  const LatchedEncounter* e;
+  bool port_to_port{false};  ///< head-on: the ship must pass on our port side
+  bool pass_astern{false};   ///< crossing give-way: never cross ahead of its bow
+};
+
+/// Does a straight course at ground velocity v (bow at `heading`) pass clear of the duty's ship?
+bool straightClear(const LocalContext& ctx, const Duty& duty, Vec2 v, double heading, double pass,
+                   const ColregsThresholds& th) {
+  const ObservedShip& ship = ctx.ships[duty.ship];
+  const Vec2 rel = ship.position - ctx.own.position, w = ship.velocity - v;
+  const ClosestApproach cpa = closestApproach(rel, w);
+  const bool ahead = cpa.tcpa > 0.0 && cpa.tcpa < th.tcpa_max;
+  if (ahead && cpa.dcpa < pass) return false;
+  if (duty.port_to_port && ahead && angleDiff((rel + w * cpa.tcpa).angle(), heading) <= 0.0) return false;
+  if (duty.pass_astern && straightCrossesAhead(ctx.own.position, v, ship, ship.position, th.tcpa_max)) return false;
+  return true;
+}
+
+struct AvoidanceCourse {
+  bool present_ok{false};  ///< the present course already passes clear of every ship
+  double course{0};        ///< rad, course over ground to steer otherwise
+};
+
+/// The avoidance course: the smallest alteration whose straight course passes clear of every
+/// ship with a duty to act, at kAvoidanceMargin x dcpa_safe. To starboard it is searched from
+/// `held` (the latched heading) at least min_alteration away (Rule 8(b)) and no less than the
+/// alteration already made; on either side (overtaking) from the present heading. If none
+/// within 150 deg passes clear, the largest alteration searched.
+AvoidanceCourse avoidanceCourse(const LocalContext& ctx, const std::vector<Duty>& duties, bool starboard_only,
+                                double held, const ColregsThresholds& th) {
+  const VesselSpec& spec = ctx.scenario->vessel;
+  const Vec2 current = ctx.scenario->current->at(ctx.own.position, ctx.t);
+  const double u = std::max(ctx.own.u, 0.3 * spec.speed);
+  const double pass = kAvoidanceMargin * th.dcpa_safe;
+  auto clearAt = [&](double heading) {
+    const Vec2 v = Vec2::polar(u, heading) + current;
+    return std::all_of(duties.begin(), duties.end(),
+                       [&](const Duty& d) { return straightClear(ctx, d, v, heading, pass, th); });
+  };
+  auto cog = [&](double heading) { return (Vec2::polar(u, heading) + current).angle(); };
+  AvoidanceCourse out;
+  if (clearAt(ctx.own.heading)) {
+    out.present_ok = true;
+    out.course = cog(ctx.own.heading);
+    return out;
+  }
+  const double max_alteration = kAlterationStep * kAlterationSteps;
+  if (starboard_only) {
+    const double start = std::max(th.min_alteration, -angleDiff(ctx.own.heading, held));
+    for (double delta = start; delta <= max_alteration; delta += kAlterationStep)
+      if (clearAt(held - delta)) return {false, cog(held - delta)};
+    out.course = cog(held - std::max(start, max_alteration));
+    return out;
+  }
+  for (double delta = th.min_alteration; delta <= max_alteration; delta += kAlterationStep)
+    for (const double side : {-1.0, 1.0})  // starboard first on a tie
+      if (clearAt(ctx.own.heading + side * delta)) return {false, cog(ctx.own.heading + side * delta)};
+  out.course = cog(ctx.own.heading - max_alteration);
+  return out;
+}
+
+}  // namespace
+
+void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) {
+  candidates_ = &candidates;
+  keep_.assign(candidates.size(), 1);
+  note_.clear();
+  const ColregsThresholds& th = latch_.thresholds();
+  const VesselSpec& spec = ctx.scenario->vessel;
+  const Vec2 own_v = VesselModel::groundVelocity(ctx.own, ctx.scenario->current->at(ctx.own.position, ctx.t));
+
+  std::vector<Duty> acting, standing;
+  bool starboard_only = false;
+  for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
+    const ObservedShip& s = ctx.ships[i];
+    const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
+                                              s.position, s.velocity, spec.radius + s.radius);
+    Duty duty{i, &e};
+    switch (e.type) {
+      case EncounterType::None: continue;
+      case EncounterType::HeadOn:
+        duty.port_to_port = true;
+        starboard_only = true;
+        addNote(note_, "head-on " + s.name);
+        break;
+      case EncounterType::CrossingGiveWay:
+        duty.pass_astern = true;
+        starboard_only = true;
+        addNote(note_, "give-way " + s.name);
+        break;
+      case EncounterType::Overtaking: addNote(note_, "overtaking " + s.name); break;
+      case EncounterType::CrossingStandOn:
+      case EncounterType::Overtaken:
+        if (!e.acting) {
+          addNote(note_, "stand-on " + s.name);
+          standing.push_back(duty);
+          continue;
+        }
+        if (e.type == EncounterType::CrossingStandOn) starboard_only = true;  // Rule 17(c)
+        addNote(note_, "stand-on " + s.name + " acting (Rule 17(b))");
+        break;
+    }
+    acting.push_back(duty);
+  }
+
+  // Applies one constraint to the survivors, unless it would leave none (Rule 2(b)).
+  auto apply = [&](const std::string& what, const std::string& ship, auto&& allowed) {
+    std::size_t pass = 0;
+    for (std::size_t j = 0; j < candidates.size(); ++j)
+      if (!candidates[j].vetoed && keep_[j] && allowed(candidates[j])) ++pass;
+    if (pass == 0) {
+      addNote(note_, "relaxed " + what + " for " + ship + " (Rule 2(b))");
+      return;
+    }
+    for (std::size_t j = 0; j < candidates.size(); ++j)
+      if (keep_[j] && !allowed(candidates[j])) keep_[j] = 0;
+  };
+
+  const double tol = th.turn_tolerance;
+  for (const Duty& duty : acting) {
+    const ObservedShip& ship = ctx.ships[duty.ship];
+    const LatchedEncounter& e = *duty.e;
+    const double radii = spec.radius + ship.radius;
+    const double pass = std::min(th.dcpa_safe, e.last.range);  // cannot ask for more than the range now
+    auto clear = [&](const Candidate& c) {
+      const Pass p = predictedPass(c, ship, c.ship_clearance[duty.ship] + radii, th.tcpa_max);
+      return p.distance >= pass && (!duty.port_to_port || p.bearing > 0.0);
+    };
+    // A turn to port is allowed only back toward the latched heading, never past it, and only
+    // when it still passes clear: no port turn for this ship until the encounter is over.
+    auto port_ok = [&](const Candidate& c) {
+      return c.cmd.r <= tol || (angleDiff(c.end().heading, e.held_heading) <= 0.0 && clear(c));
+    };
+    switch (e.type) {
+      case EncounterType::HeadOn:
+        apply("starboard action", ship.name,
+              [&](const Candidate& c) { return c.cmd.r < -tol || (clear(c) && port_ok(c)); });
+        break;
+      case EncounterType::CrossingGiveWay:
+        apply("pass astern", ship.name, [&](const Candidate& c) { return !crossesAhead(c, ship, th.tcpa_max); });
+        apply("starboard action", ship.name,
+              [&](const Candidate& c) { return c.cmd.r < -tol || (clear(c) && port_ok(c)); });
+        break;
+      case EncounterType::CrossingStandOn:
+        apply("no port turn (Rule 17(c))", ship.name, port_ok);
+        apply("Rule 17(b) action", ship.name, clear);
+        break;
+      case EncounterType::Overtaken: apply("Rule 17(b) action", ship.name, clear); break;
+      case EncounterType::Overtaking: apply("keep clear", ship.name, clear); break;
+      case EncounterType::None: break;
+    }
+  }
+  if (!acting.empty()) {
+    // Rules 8 and 16: substantial action, early: steer for the smallest alteration that
+    // passes clear, until the present course does (then the path again, within the constraints).
+    const LatchedEncounter* first = acting.front().e;  // the earliest latched sets the held heading
+    for (const Duty& d : acting)
+      if (d.e->t_latched < first->t_latched) first = d.e;
+    const AvoidanceCourse a = avoidanceCourse(ctx, acting, starboard_only, first->held_heading, th);
+    if (!a.present_ok) {
+      hints.has_course = true;
+      hints.course = a.course;
+    }
+    return;
+  }
+  if (standing.empty()) return;
+  // Rule 17(a)(i): keep course and speed; only the sample nearest to that survives.
+  const LatchedEncounter& e = *standing.front().e;
+  const double r_hold = std::clamp(angleDiff(e.held_heading, ctx.own.heading) / kCourseHoldTime,
+                                   -spec.max_yaw_rate, spec.max_yaw_rate);
+  const double dt = ctx.dt > 0.0 ? ctx.dt : 0.1;
+  const double us = std::max(spec.max_accel * dt, 1e-9), rs = std::max(spec.max_yaw_accel * dt, 1e-9);
+  std::size_t best = candidates.size();
+  double best_d = kInf;
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    if (candidates[j].vetoed) continue;
+    const double du = (candidates[j].cmd.u - e.held_speed) / us, dr = (candidates[j].cmd.r - r_hold) / rs;
+    if (du * du + dr * dr < best_d) best_d = du * du + dr * dr, best = j;
+  }
+  for (std::size_t j = 0; j < candidates.size(); ++j)
+    if (j != best) keep_[j] = 0;
+  hints.has_course = true;
+  hints.course = e.held_heading;
+}
+
+double ColregsCritic::score(const Candidate& c) const {
+  if (candidates_ == nullptr || candidates_->empty()) return 0.0;
+  const std::ptrdiff_t j = &c - candidates_->data();
+  if (j < 0 || static_cast<std::size_t>(j) >= keep_.size()) return 0.0;
+  return keep_[static_cast<std::size_t>(j)] ? 0.0 : kVeto;
+}
+
+void ColregsCritic::debrief(const Candidate&, std::string& note) const {
+  if (!note_.empty()) addNote(note, note_);
+}
+
+}  // namespace usvplan

@@ -1,0 +1,38 @@
+#include "usvplan/scenario/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include "usvplan/core/error.hpp"
+
+namespace usvplan {
+
+std::string Scenario::placementProblem(Vec2 p) const {
+  if (!p.finite()) return "is not a finite position";
+  const std::string where = fmt::format("({}, {})", p.x, p.y);
+  if (!bounds.contains(p))
+    return fmt::format("{} is outside the bounds [[{}, {}], [{}, {}]]", where, bounds.min.x, bounds.min.y,
+                       bounds.max.x, bounds.max.y);
+  // Planners keep off the inflated outline, so a start or goal on or inside it has no way out.
+  const int island = inflated_islands.containing(p);
+  if (island >= 0)
+    return fmt::format("{} is inside inflated island {} (inflation {})", where, island, inflation);
+  return {};
+}
+
+Scenario Scenario::withStartGoal(std::optional<Vec2> new_start, std::optional<Vec2> new_goal) const {
+  Scenario out = *this;
+  // The start heading is kept as the scenario gives it: a moved start says nothing about heading.
+  if (new_start) {
+    if (const std::string problem = placementProblem(*new_start); !problem.empty())
+      throw InputError(file.string(), "--start", problem);
+    out.start.position = *new_start;
+  }
+  if (new_goal) {
+    if (const std::string problem = placementProblem(*new_goal); !problem.empty())
+      throw InputError(file.string(), "--goal", problem);
+    out.goal.position = *new_goal;
+  }
+  return out;
+}
+
+}  // namespace usvplan

@@ -1,0 +1,365 @@
+// The DWA local planners: window and rollouts (vessel model, live current, ships moved along
+// their velocity), the COLREGs filter's choices in head-on / crossing / stand-on encounters,
+// scale-invariant critics, the D* speed factor, the dead end, and the registry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "usvplan/core/error.hpp"
+#include "usvplan/local/colregs.hpp"
+#include "usvplan/local/critics.hpp"
+#include "usvplan/local/dwa.hpp"
+#include "usvplan/vessel/model.hpp"
+
+namespace usvplan {
+namespace {
+
+Scenario openWater() {
+  Scenario s;
+  s.name = "test";
+  s.bounds = {{-2000, -2000}, {2000, 2000}};
+  s.current = std::make_shared<UniformField>(Vec2{});
+  return s;
+}
+
+void setIslands(Scenario& s, std::vector<Polygon> polys) {
+  s.islands = ObstacleMap(std::move(polys));
+  s.inflated_islands = s.islands;
+  s.inflation = 1.0;
+}
+
+Polygon box(Vec2 lo, Vec2 hi) { return {{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}}; }
+
+VesselState ownAt(Vec2 p, double heading, double u, double r = 0.0) {
+  VesselState s;
+  s.position = p;
+  s.heading = heading;
+  s.u = u;
+  s.r = r;
+  return s;
+}
+
+LocalContext context(const Scenario& s, const VesselModel& m, VesselState own, Vec2 lookahead,
+                     std::vector<ObservedShip> ships = {}, double t = 0.0) {
+  LocalContext c;
+  c.scenario = &s;
+  c.model = &m;
+  c.t = t;
+  c.own = own;
+  c.ships = std::move(ships);
+  c.lookahead = lookahead;
+  c.goal = lookahead;
+  c.dt = 0.1;
+  return c;
+}
+
+DwaPlanner& asDwa(LocalPlanner& p) { return dynamic_cast<DwaPlanner&>(p); }
+
+const Candidate& chosen(const DwaPlanner& p, const VesselCommand& cmd) {
+  const auto& c = p.lastCandidates();
+  auto it = std::find_if(c.begin(), c.end(), [&](const Candidate& k) { return k.cmd.u == cmd.u && k.cmd.r == cmd.r; });
+  EXPECT_NE(it, c.end());
+  return *it;
+}
+
+const double kTol = ColregsThresholds{}.turn_tolerance;
+
+// ---------------------------------------------------------------- window and rollouts
+
+TEST(DwaWindow, IsTheReachableSetWithinOneControlPeriodClippedToTheLimits) {
+  const VesselSpec spec;  // speed 10, yaw 0.8, accel 2, yaw accel 1.6
+  const DynamicWindow w = dynamicWindow(ownAt({}, 0, 9.9, 0.75), spec, 0.1);
+  EXPECT_DOUBLE_EQ(w.u_min, 9.7);
+  EXPECT_DOUBLE_EQ(w.u_max, 10.0);
+  EXPECT_DOUBLE_EQ(w.r_min, 0.75 - 0.16);
+  EXPECT_DOUBLE_EQ(w.r_max, 0.8);
+  const DynamicWindow stopped = dynamicWindow(ownAt({}, 0, 0.1, 0), spec, 0.1);
+  EXPECT_DOUBLE_EQ(stopped.u_min, 0.0);
+}
+
+TEST(DwaRollout, GridOfSamplesRolledOutWithTheModelInTheLiveCurrent) {
+  Scenario s = openWater();
+  s.current = std::make_shared<UniformField>(Vec2{1.0, 0.5});
+  const auto model = makeKinematicModel(s.vessel);
+  auto p = makeLocalPlanner("dwa", s.params);
+  p->decide(context(s, *model, ownAt({0, 0}, 0, 10), {100, 0}));
+  const auto& cands = asDwa(*p).lastCandidates();
+  ASSERT_EQ(cands.size(), static_cast<std::size_t>(s.params.dwa_speed_samples * s.params.dwa_yaw_samples));
+  const auto straight = std::find_if(cands.begin(), cands.end(), [](const Candidate& c) { return c.cmd.u == 10 && c.cmd.r == 0; });
+  ASSERT_NE(straight, cands.end()) << "hold course (u_now, 0) must be a sample";
+  EXPECT_EQ(straight->states.size(), static_cast<std::size_t>(s.params.dwa_horizon / s.params.dwa_rollout_dt) + 1);
+  // 6 s at 10 m/s through the water plus 6 s of the (1, 0.5) m/s current.
+  EXPECT_NEAR(straight->end().position.x, 66.0, 1e-9);
+  EXPECT_NEAR(straight->end().position.y, 3.0, 1e-9);
+  EXPECT_NEAR(straight->end_ground_velocity.x, 11.0, 1e-12);
+}
+
+/// A current that grows with time: c = (t / 10, 0).
+class RisingCurrent final : public CurrentField {
+ public:
+  Vec2 at(Vec2, double t) const override { return {t / 10.0, 0.0}; }
+  bool timeVarying() const override { return true; }
+};
+
+TEST(DwaRollout, ReadsTheCurrentAtTheRolloutsOwnTime) {
+  Scenario s = openWater();
+  s.current = std::make_shared<RisingCurrent>();
+  const auto model = makeKinematicModel(s.vessel);
+  auto p = makeLocalPlanner("dwa", s.params);
+  p->decide(context(s, *model, ownAt({0, 0}, 0, 10), {100, 0}, {}, 100.0));
+  const Candidate& c = chosen(asDwa(*p), {10, 0});
+  // Held over each 0.25 s step: sum over k = 0..23 of (100 + 0.25 k) / 10 * 0.25.
+  double drift = 0.0;
+  for (int k = 0; k < 24; ++k) drift += (100.0 + 0.25 * k) / 10.0 * 0.25;
+  EXPECT_NEAR(c.end().position.x, 60.0 + drift, 1e-9);
+}
+
+TEST(DwaRollout, ShipsMoveAlongTheirVelocityAndTheGapIsExactBetweenSamples) {
+  Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  auto p = makeLocalPlanner("dwa", s.params);
+  p->decide(context(s, *model, ownAt({0, 0}, 0, 10), {100, 0}, {{"TS1", 5, {30, 20}, {0, -5}}}));
+  const Candidate& c = chosen(asDwa(*p), {10, 0});
+  // Relative position (30 - 10 tau, 20 - 5 tau) is closest at tau = 3.2 s: |(-2, 4)| = 4.472 m.
+  EXPECT_NEAR(c.ship_clearance[0], std::hypot(2.0, 4.0) - 8.0, 1e-9);
+  EXPECT_NEAR(c.end_ship_clearance[0], std::hypot(30.0, 10.0) - 8.0, 1e-9);
+  EXPECT_TRUE(c.vetoed);
+  EXPECT_STREQ(c.vetoed_by, "admissibility");
+}
+
+TEST(DwaRollout, WorksWithTheThreeDofModel) {
+  Scenario s = openWater();
+  s.vessel.model.enabled = true;
+  const auto model = makeVesselModel(s.vessel);
+  ASSERT_NE(model->name(), "kinematic");
+  auto p = makeLocalPlanner("proposed", s.params);
+  const LocalDecision d = p->decide(context(s, *model, ownAt({0, 0}, 0, 8), {100, 50}, {{"TS1", 5, {150, 0}, {-5, 0}}}));
+  EXPECT_TRUE(std::isfinite(d.command.u) && std::isfinite(d.command.r));
+  EXPECT_GT(d.command.u, 0.0);
+}
+
+// ---------------------------------------------------------------- COLREGs in the planner
+
+TEST(DwaColregs, HeadOnTurnsToStarboard) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  auto colregs = makeLocalPlanner("dwa-colregs", s.params);
+  const LocalDecision d = colregs->decide(context(s, *model, ownAt({0, 0}, 0, 10), {40, 0}, {{"TS1", 5, {150, 0}, {-5, 0}}}));
+  EXPECT_LT(d.command.r, -kTol);
+  EXPECT_NE(d.note.find("head-on TS1"), std::string::npos) << d.note;
+}
+
+TEST(DwaColregs, HeadOnSlightlyToStarboardStillTurnsToStarboardWherePlainDwaTurnsAway) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {40, 0}, {{"TS1", 5, {100, -6}, {-5, 0}}});
+  // Plain DWA dodges to the side away from the ship: port.
+  EXPECT_GT(makeLocalPlanner("dwa", s.params)->decide(ctx).command.r, kTol);
+  // Rule 14: alter to starboard and pass port to port, across its bow line if need be.
+  EXPECT_LT(makeLocalPlanner("dwa-colregs", s.params)->decide(ctx).command.r, -kTol);
+  EXPECT_LT(makeLocalPlanner("proposed", s.params)->decide(ctx).command.r, -kTol);
+}
+
+TEST(DwaColregs, StarboardCrossingGivesWayToStarboard) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  // From starboard, northbound, meeting our track at (150, 0) at t = 15 s.
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {40, 0}, {{"TS1", 5, {150, -75}, {0, 5}}});
+  for (const char* name : {"dwa-colregs", "proposed"}) {
+    const LocalDecision d = makeLocalPlanner(name, s.params)->decide(ctx);
+    EXPECT_LT(d.command.r, -kTol) << name;
+    EXPECT_NE(d.note.find("give-way TS1"), std::string::npos) << d.note;
+  }
+}
+
+TEST(DwaColregs, StandOnHoldsCourseAndSpeedWhilePlainDwaTurns) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  // From port, southbound, meeting at (150, 0) at t = 15 s (TCPA 15 s > 12 s: no Rule 17(b)
+  // yet); the lookahead lies 30 deg to port, so the heading critic alone would turn to port.
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {34.6, 20}, {{"TS1", 5, {150, 75}, {0, -5}}});
+  EXPECT_GT(makeLocalPlanner("dwa", s.params)->decide(ctx).command.r, kTol);
+  for (const char* name : {"dwa-colregs", "proposed"}) {
+    const LocalDecision d = makeLocalPlanner(name, s.params)->decide(ctx);
+    EXPECT_LE(std::abs(d.command.r), kTol) << name;
+    EXPECT_DOUBLE_EQ(d.command.u, 10.0) << name;
+    EXPECT_NE(d.note.find("stand-on TS1"), std::string::npos) << d.note;
+  }
+}
+
+TEST(DwaColregs, StandOnActsWhenRule17bAppliesAndNeverTurnsToPort) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  auto planner = makeLocalPlanner("dwa-colregs", s.params);
+  const ColregsThresholds th = colregsThresholds(s.params);
+  VesselState own = ownAt({0, 0}, 0, 10);
+  const Vec2 ship0{150, 75}, ship_v{0, -5};
+  double t_act = -1, min_gap = 1e9;
+  bool acted = false;
+  for (int k = 0; k < 250; ++k) {
+    const double t = 0.1 * k;
+    const Vec2 ship = ship0 + ship_v * t;
+    min_gap = std::min(min_gap, distance(own.position, ship) - 8.0);
+    const auto ctx = context(s, *model, own, own.position + Vec2{40, 0}, {{"TS1", 5, ship, ship_v}}, t);
+    const ClosestApproach cpa = closestApproach(ship - own.position, ship_v - VesselModel::groundVelocity(own, {}));
+    if (t_act < 0 && rule17bApplies(cpa, 8.0, th)) t_act = t;
+    const LocalDecision d = planner->decide(ctx);
+    if (t_act < 0) {
+      EXPECT_LE(std::abs(d.command.r), kTol) << "t = " << t << ": " << d.note;
+      EXPECT_NEAR(d.command.u, 10.0, 1e-9) << "t = " << t;
+    } else if (cpa.tcpa > 0) {
+      EXPECT_LE(d.command.r, kTol) << "t = " << t << ": turned to port for a ship on the port side";
+      if (d.command.r < -kTol || d.command.u < 9.9) acted = true;
+    }
+    own = model->step(own, d.command, {}, 0.1);
+  }
+  EXPECT_GT(t_act, 0.0);
+  EXPECT_TRUE(acted);
+  EXPECT_GT(min_gap, 0.0);
+}
+
+// ---------------------------------------------------------------- normalisation
+
+std::unique_ptr<DwaPlanner> rawDwa(const PlannerParams& p, bool dstar, bool normalise) {
+  std::vector<std::unique_ptr<Critic>> critics;
+  critics.push_back(std::make_unique<AdmissibilityCritic>());
+  critics.push_back(std::make_unique<HeadingCritic>(p.heading_weight));
+  if (dstar)
+    critics.push_back(std::make_unique<DStarCritic>(p.dist_weight, p.dwa_dist_cap));
+  else
+    critics.push_back(std::make_unique<DistCritic>(p.dist_weight, p.dwa_dist_cap));
+  critics.push_back(std::make_unique<VelocityCritic>(p.velocity_weight));
+  return std::make_unique<DwaPlanner>("test", p, std::move(critics), DwaOptions{normalise});
+}
+
+/// One decision in a world scaled by k: every length and speed times k, times and angles kept.
+VesselCommand decideScaled(double k, bool dstar, bool normalise) {
+  Scenario s = openWater();
+  s.vessel.speed *= k;
+  s.vessel.max_accel *= k;
+  s.vessel.radius *= k;
+  s.params.dwa_dist_cap *= k;
+  setIslands(s, {box(Vec2{40, 12} * k, Vec2{60, 30} * k)});
+  const auto model = makeKinematicModel(s.vessel);
+  auto p = rawDwa(s.params, dstar, normalise);
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0.1, 10 * k, 0.05), Vec2{80, 0} * k,
+                           {{"TS1", 5 * k, Vec2{110, -25} * k, Vec2{-6, 2} * k}});
+  return p->decide(ctx).command;
+}
+
+TEST(DwaCritics, AreNormalisedSoScalingEveryDistanceLeavesTheChoice) {
+  for (bool dstar : {false, true}) {
+    const VesselCommand a = decideScaled(1, dstar, true), b = decideScaled(10, dstar, true);
+    EXPECT_NEAR(a.r, b.r, 1e-12) << (dstar ? "dstar" : "dist");
+    EXPECT_NEAR(a.u * 10, b.u, 1e-9) << (dstar ? "dstar" : "dist");
+  }
+  // Without normalisation the same weights pick differently at the two scales.
+  const VesselCommand a = decideScaled(1, false, false), b = decideScaled(10, false, false);
+  EXPECT_FALSE(std::abs(a.r - b.r) < 1e-12 && std::abs(a.u * 10 - b.u) < 1e-9);
+}
+
+// ---------------------------------------------------------------- D* (eqs. 18-19)
+
+Candidate synthetic(double island, std::vector<double> ships) {
+  Candidate c;
+  c.states = {ownAt({0, 0}, 0, 10), ownAt({60, 0}, 0, 10)};
+  c.rollout_dt = 6;
+  c.island_clearance = island;
+  c.ship_clearance = ships;
+  return c;
+}
+
+TEST(DwaDStar, KeepsAFastShipFartherAwayThanAnIslandAtEqualClearance) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {100, 0}, {{"TS1", 5, {50, -40}, {9, 0}}});
+  // A passes the island at 20 m and the ship at 40 m; B the other way round.
+  const std::vector<Candidate> cands{synthetic(20, {40}), synthetic(40, {20})};
+  DistCritic dist(1, 60);
+  EXPECT_EQ(dist.score(cands[0]), dist.score(cands[1]));  // plain D: a tie
+  DStarCritic dstar(1, 60);
+  DwaHints hints;
+  dstar.prepare(ctx, cands, hints);
+  EXPECT_DOUBLE_EQ(dstar.speedFactors()[0], 0.5);  // one moving obstacle: 9 / (9 + 9)
+  EXPECT_GT(dstar.score(cands[0]), dstar.score(cands[1]));
+  EXPECT_DOUBLE_EQ(dstar.score(cands[0]), 20.0);
+  EXPECT_DOUBLE_EQ(dstar.score(cands[1]), 10.0);
+}
+
+TEST(DwaDStar, SpeedFactorOfEq19OverTheObstaclesInPlay) {
+  const Scenario s = openWater();
+  const auto model = makeKinematicModel(s.vessel);
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {100, 0},
+                           {{"slow", 5, {50, 40}, {2, 0}}, {"fast", 5, {50, -40}, {0, 6}}, {"far", 5, {900, 0}, {8, 0}}});
+  const std::vector<Candidate> cands{synthetic(1e9, {30, 30, 800}), synthetic(1e9, {50, 20, 800})};
+  DStarCritic dstar(1, 60);
+  DwaHints hints;
+  dstar.prepare(ctx, cands, hints);
+  EXPECT_DOUBLE_EQ(dstar.speedFactors()[0], 8.0 / 10.0);
+  EXPECT_DOUBLE_EQ(dstar.speedFactors()[1], 8.0 / 14.0);
+  EXPECT_DOUBLE_EQ(dstar.speedFactors()[2], 0.0);  // beyond 2 x cap from every sample: not in play
+  EXPECT_DOUBLE_EQ(dstar.score(cands[0]), 30.0 * 8.0 / 14.0);
+}
+
+TEST(DwaDStar, InTheLoopTheSamplePassingTheShipWiderWins) {
+  Scenario s = openWater();
+  // An island 22 m to port of the track and a fast ship overtaking 22 m to starboard.
+  setIslands(s, {circlePolygon({60, 30}, 8)});
+  const auto model = makeKinematicModel(s.vessel);
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {60, 0}, {{"TS1", 5, {-10, -30}, {14, 0}}});
+  auto dwa = makeLocalPlanner("dwa", s.params);
+  auto dstar = makeLocalPlanner("dwa-dstar", s.params);
+  const Candidate a = chosen(asDwa(*dwa), dwa->decide(ctx).command);
+  const Candidate b = chosen(asDwa(*dstar), dstar->decide(ctx).command);
+  EXPECT_GT(b.ship_clearance[0], a.ship_clearance[0]);
+  EXPECT_GT(b.cmd.r, a.cmd.r);  // further to port, toward the (static) island
+}
+
+// ---------------------------------------------------------------- dead end
+
+TEST(DwaDeadEnd, WidensTheYawSamplesAndSlowsWhenTheWindowIsBlocked) {
+  Scenario s = openWater();
+  setIslands(s, {box({40, -300}, {60, 300})});  // a wall 40 m ahead: no sample of the window clears it
+  const auto model = makeKinematicModel(s.vessel);
+  auto p = makeLocalPlanner("proposed", s.params);
+  const LocalDecision d = p->decide(context(s, *model, ownAt({0, 0}, 0, 10), {100, 0}));
+  EXPECT_LT(d.command.u, 10.0);
+  EXPECT_NE(d.note.find("dead end"), std::string::npos) << d.note;
+  EXPECT_NE(d.note.find("widened"), std::string::npos) << d.note;
+  EXPECT_TRUE(asDwa(*p).lastCandidates().front().widened);
+}
+
+TEST(DwaDeadEnd, BrakesTowardFreeWaterWhenNothingIsAdmissible) {
+  Scenario s = openWater();
+  setIslands(s, {box({8, -300}, {30, 300})});  // 8 m ahead at 10 m/s: cannot stop or turn
+  const auto model = makeKinematicModel(s.vessel);
+  for (const char* name : {"dwa", "dwa-colregs", "dwa-dstar", "proposed"}) {
+    const LocalDecision d = makeLocalPlanner(name, s.params)->decide(context(s, *model, ownAt({0, 0}, 0.2, 10), {100, 0}));
+    EXPECT_TRUE(std::isfinite(d.command.u) && std::isfinite(d.command.r)) << name;
+    EXPECT_LT(d.command.u, 10.0) << name;
+    EXPECT_NE(d.note.find("dead end"), std::string::npos) << name << ": " << d.note;
+    EXPECT_NE(d.note.find("braking"), std::string::npos) << name << ": " << d.note;
+    EXPECT_GT(d.command.r, 0.0) << name << ": free water lies to port (heading 0.2 rad, wall along x = 8)";
+  }
+}
+
+// ---------------------------------------------------------------- registry
+
+TEST(DwaRegistry, NamesTheFiveLocalPlanners) {
+  const std::vector<std::string> expect{"none", "dwa", "dwa-colregs", "dwa-dstar", "proposed"};
+  EXPECT_EQ(localPlannerNames(), expect);
+  for (const auto& n : expect) EXPECT_EQ(makeLocalPlanner(n, PlannerParams{})->name(), n);
+  EXPECT_THROW(makeLocalPlanner("dwb", PlannerParams{}), InputError);
+  EXPECT_EQ(asDwa(*makeLocalPlanner("dwa", PlannerParams{})).critics().size(), 4u);
+  EXPECT_EQ(asDwa(*makeLocalPlanner("proposed", PlannerParams{})).critics().size(), 5u);
+}
+
+TEST(DwaRegistry, BadContextIsAClearError) {
+  auto p = makeLocalPlanner("dwa", PlannerParams{});
+  LocalContext ctx;
+  EXPECT_THROW(p->decide(ctx), Error);
+}
+
+}  // namespace
+}  // namespace usvplan
