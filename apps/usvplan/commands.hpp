@@ -15,5 +15,6 @@ Runner registerPlan(CLI::App& app);
 Runner registerSimulate(CLI::App& app);
 Runner registerBench(CLI::App& app);
 Runner registerVessel(CLI::App& app);
+Runner registerSweep(CLI::App& app);
 
 }  // namespace usvplan::cli

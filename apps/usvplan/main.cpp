@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add(&usvplan::cli::registerSimulate);
   add(&usvplan::cli::registerBench);
   add(&usvplan::cli::registerVessel);
+  add(&usvplan::cli::registerSweep);
 
   try {
     app.parse(argc, argv);
