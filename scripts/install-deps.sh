@@ -23,6 +23,8 @@ PACKAGES=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   # replay page browser test
   chromium nodejs
+  # SVG well-formedness check in tests/test_plot.cpp (optional there: it has its own check too)
+  libxml2-utils
 )
 
 missing=()

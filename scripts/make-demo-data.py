@@ -106,8 +106,15 @@ def extract_coast(gshhs, window):
         lats = [p[1] for p in outer]
         if max(lons) < window[0] or min(lons) > window[2] or max(lats) < window[1] or min(lats) > window[3]:
             continue
-        ring = outer if len(outer) <= 200 else clip_ring(outer, window)
-        if len(ring) < 4:
+        ring = outer
+        if len(outer) > 200:
+            # A continent: keep only the part inside the window, and only when some of its
+            # vertices are there (a ring that merely passes around the window clips to a
+            # zero-area trace of the window's edges).
+            if not any(window[0] <= x <= window[2] and window[1] <= y <= window[3] for x, y in outer):
+                continue
+            ring = clip_ring(outer, window)
+        if len(ring) < 4 or abs(ring_area(ring)) < 1e-9:
             continue
         # GeoJSON (RFC 7946): exterior rings counter-clockwise; shapefile outer rings are clockwise.
         if ring_area(ring) < 0:
@@ -181,6 +188,7 @@ def write_cdl(path, land_rings):
             u_rows.append(", ".join(ur))
             v_rows.append(", ".join(vr))
     sea = sum(not x for row in land for x in row)
+    u_text, v_text = ",\n  ".join(u_rows), ",\n  ".join(v_rows)
     with open(path, "w") as f:
         f.write(f"""netcdf currents {{
 dimensions:
@@ -216,6 +224,7 @@ variables:
 \t\tuo:add_offset = 0. ;
 \t\tuo:_FillValue = {FILL}s ;
 \t\tuo:_DeflateLevel = 5 ;
+\t\tuo:_Shuffle = "true" ;
 \tshort vo(time, depth, latitude, longitude) ;
 \t\tvo:standard_name = "northward_sea_water_velocity" ;
 \t\tvo:long_name = "Northward velocity" ;
@@ -224,6 +233,7 @@ variables:
 \t\tvo:add_offset = 0. ;
 \t\tvo:_FillValue = {FILL}s ;
 \t\tvo:_DeflateLevel = 5 ;
+\t\tvo:_Shuffle = "true" ;
 
 // global attributes:
 \t\t:Conventions = "CF-1.8" ;
@@ -241,10 +251,10 @@ data:
  longitude = {", ".join(str(x) for x in lons)} ;
 
  uo =
-  {(",\n  ").join(u_rows)} ;
+  {u_text} ;
 
  vo =
-  {(",\n  ").join(v_rows)} ;
+  {v_text} ;
 }}
 """)
     return len(lons), len(lats), sea

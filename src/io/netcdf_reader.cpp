@@ -611,7 +611,7 @@ NetcdfCurrent readNetcdfCurrent(const std::filesystem::path& file, const NetcdfC
   if (L.iz >= 0) {
     const Axis& az = L.axes[static_cast<std::size_t>(L.iz)];
     zi = nearestIndex(az.values, o.depth_m.value_or(0.0));
-    out.notes.push_back(fmt::format("current: depth level {} of '{}' ({} m){}", zi, az.name, az.values[zi],
+    out.notes.push_back(fmt::format("current: depth level {} of '{}' ({:.4g} m){}", zi, az.name, az.values[zi],
                                     o.depth_m ? fmt::format(", nearest {} m", *o.depth_m) : ", nearest the surface"));
   } else if (o.depth_m) {
     nc.fail(uname, fmt::format("has no depth axis, but current.grid.depth asks for {} m", *o.depth_m));

@@ -658,12 +658,11 @@ void readPlanner(const Value& v, PlannerParams& params) {
 // (`coastlines`) and AIS tracks (`ais`) enter a scenario. It runs after every other section
 // has been read (so `d.s.origin` is known for lat/lon data) and before the cross-checks (so
 // coastline islands are inflated and tested against start/goal, and AIS ship names are
-// checked for duplicates). To plug a source in:
-//   - current.grid: push the field onto d.extra_currents (it is summed with the eddies);
-//   - coastlines:   push polygons onto d.islands with their Where onto d.island_where;
-//   - ais:          push ships onto d.s.ships with their Where onto d.ship_name_where.
-// Resolve file names with ctx.base_dir (the scenario's own folder). Until then each key is
-// refused, so a file that needs real data never silently plans without it.
+// checked for duplicates). Each source feeds the draft:
+//   - current.grid: the field goes onto d.extra_currents (it is summed with the eddies);
+//   - coastlines:   polygons onto d.islands with their Where onto d.island_where;
+//   - ais:          ships onto d.s.ships with their Where onto d.ship_name_where.
+// File names resolve against ctx.base_dir (the scenario's own folder).
 // ---------------------------------------------------------------------------------------------
 struct RealDataKeys {
   std::optional<Value> grid, coastlines, ais;
