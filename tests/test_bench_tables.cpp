@@ -171,7 +171,9 @@ TEST_F(BenchTablesTest, RecordsCarryEveryField) {
       ASSERT_FALSE(r.params.empty());
       EXPECT_EQ(r.params.back(), (std::pair<std::string, double>{"budget.iterations", 150.0}));
     }
-    if (r.planner == "reference") EXPECT_EQ(r.metric("gap_to_reference"), 0.0);
+    if (r.planner == "reference") {
+      EXPECT_EQ(r.metric("gap_to_reference"), 0.0);
+    }
   }
   EXPECT_EQ(planners.size(), defaultPlanners(4).size());
   // The scene's `planner:` overrides are what the records report.

@@ -94,8 +94,8 @@ const BadCase kBadCases[] = {
     {"variation-without-core.yaml", "current.eddies[0].core_radius: must be > 0 when current.variation"},
     {"seed-negative.yaml", "current.variation.seed: expected a non-negative integer"},
     {"eddy-model-unknown.yaml", "current.eddy_model: expected one of spiral, literal, lamb-oseen"},
-    {"grid-reserved.yaml", "current.grid: not supported yet"},
-    {"coastlines-reserved.yaml", "coastlines: not supported yet"},
+    {"grid-missing-file.yaml", "current.grid: "},                      // the NetCDF file is not there
+    {"coastlines-not-a-list.yaml", "coastlines: expected a sequence"},
     {"ship-without-motion.yaml", "ships[0]: needs its motion"},
     {"ship-start-without-velocity.yaml", "ships[0].velocity: missing"},
     {"ship-both-motions.yaml", "ships[0]: give either start + velocity"},
@@ -193,6 +193,7 @@ TEST(CliCheck, SummarisesScene1AsJson) {
   EXPECT_DOUBLE_EQ(j.at("inflation").get<double>(), 1.3);
   EXPECT_EQ(j.at("ships").size(), 0u);
   EXPECT_EQ(j.at("current").at("eddies"), 3);
+  EXPECT_DOUBLE_EQ(j.at("current").at("grid_spacing").get<double>(), 5.0);
   const double strongest = j.at("current").at("strongest").at("speed").get<double>();
   EXPECT_GT(strongest, 0.0);
   EXPECT_LT(strongest, 10.0);  // the eddies' peaks are about 6.5 m/s; their sum stays below the vessel

@@ -18,7 +18,7 @@ using nlohmann::json;
 
 const fs::path kScene1 = fs::path(USVPLAN_SOURCE_DIR) / "scenarios/scene1-currents.yaml";
 
-struct Run {
+struct PlanRun {
   int exit_code{-1};
   std::string out, err;
 };
@@ -43,7 +43,7 @@ fs::path scratch() {
 std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 /// Runs `usvplan plan ARGS` in the scratch folder with stdout and stderr captured.
-Run plan(const std::string& args) {
+PlanRun plan(const std::string& args) {
   const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
   const std::string cmd = "cd " + quoted(scratch()) + " && '" + USVPLAN_CLI + "' plan " + args + " >" + quoted(out) +
                           " 2>" + quoted(err);
@@ -60,7 +60,7 @@ fs::path writeScenario(const std::string& name, const std::string& body) {
 const char* kVessel = "vessel: {speed: 10, max_yaw_rate: 0.8, max_accel: 2.0, max_yaw_accel: 1.6, radius: 3.0}\n";
 
 TEST(CliPlan, SceneOneJsonToStdoutHasTheContractFields) {
-  const Run r = plan(quoted(kScene1) + " --planner coc-rrtstar --seed 3 --iterations 1500 --json -");
+  const PlanRun r = plan(quoted(kScene1) + " --planner coc-rrtstar --seed 3 --iterations 1500 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);  // nothing but JSON on stdout
   ASSERT_TRUE(j.is_object());
@@ -83,7 +83,7 @@ TEST(CliPlan, SceneOneJsonToStdoutHasTheContractFields) {
 }
 
 TEST(CliPlan, SeveralPlannersGiveAnArrayInOrderAndTheSummaryOtherwise) {
-  const Run r = plan(quoted(kScene1) + " --planner rrt,rrtstar --iterations 800 --start -94,-27 --goal 347,-451 --json -");
+  const PlanRun r = plan(quoted(kScene1) + " --planner rrt,rrtstar --iterations 800 --start -94,-27 --goal 347,-451 --json -");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_TRUE(j.is_array());
@@ -93,7 +93,7 @@ TEST(CliPlan, SeveralPlannersGiveAnArrayInOrderAndTheSummaryOtherwise) {
   EXPECT_EQ(j[1]["path"][0][0].get<double>(), -94.0);
 
   const fs::path file = scratch() / "plan.json";
-  const Run text = plan(quoted(kScene1) + " --planner rrt --iterations 800 --tree --json " + quoted(file));
+  const PlanRun text = plan(quoted(kScene1) + " --planner rrt --iterations 800 --tree --json " + quoted(file));
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("rrt"), std::string::npos);
   EXPECT_NE(text.out.find("sailing_s"), std::string::npos);
@@ -113,7 +113,7 @@ TEST(CliPlan, WalledInGoalExitsOneWithAMessage) {
                                                       "    - polygon: [[70, 120], [130, 120], [130, 130], [70, 130]]\n"
                                                       "    - polygon: [[70, 70], [80, 70], [80, 130], [70, 130]]\n"
                                                       "    - polygon: [[120, 70], [130, 70], [130, 130], [120, 130]]\n");
-  const Run r = plan(quoted(s) + " --planner rrt --iterations 1000 --json -");
+  const PlanRun r = plan(quoted(s) + " --planner rrt --iterations 1000 --json -");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("no feasible path"), std::string::npos) << r.err;
   const json j = json::parse(r.out);
@@ -124,14 +124,14 @@ TEST(CliPlan, WalledInGoalExitsOneWithAMessage) {
 
 TEST(CliPlan, BadArgumentsExitTwoNamingTheOption) {
   for (const std::string bad : {"--start 1,x", "--start 1", "--goal nan,3", "--start '1,2,3'"}) {
-    const Run r = plan(quoted(kScene1) + " " + bad);
+    const PlanRun r = plan(quoted(kScene1) + " " + bad);
     EXPECT_EQ(r.exit_code, 2) << bad;
     EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
   }
-  const Run unknown = plan(quoted(kScene1) + " --planner rrt,warp-drive");
+  const PlanRun unknown = plan(quoted(kScene1) + " --planner rrt,warp-drive");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.err.find("warp-drive"), std::string::npos) << unknown.err;
-  const Run island = plan(quoted(kScene1) + " --start -270,-235");  // inside an island
+  const PlanRun island = plan(quoted(kScene1) + " --start -270,-235");  // inside an island
   EXPECT_EQ(island.exit_code, 2);
   EXPECT_NE(island.err.find("--start"), std::string::npos) << island.err;
   EXPECT_EQ(plan(quoted(kScene1) + " --iterations 0").exit_code, 2);
@@ -146,7 +146,7 @@ TEST(CliPlan, GapComparesWithTheCachedReference) {
                                                      "goal: {position: [70, 50], tolerance: 5}\n" +
                                                      kVessel + "current: {uniform: [2.0, -1.0]}\n");
   fs::remove_all(scratch() / "out");
-  const Run first = plan(quoted(s) + " --planner coc-rrtstar,rrt --gap --json -");
+  const PlanRun first = plan(quoted(s) + " --planner coc-rrtstar,rrt --gap --json -");
   ASSERT_EQ(first.exit_code, 0) << first.err;
   const json j = json::parse(first.out);
   ASSERT_TRUE(j.is_array());
@@ -157,7 +157,7 @@ TEST(CliPlan, GapComparesWithTheCachedReference) {
   int cached = 0;
   for (const auto& e : fs::directory_iterator(scratch() / "out/.cache")) cached += e.path().extension() == ".json";
   EXPECT_EQ(cached, 1);
-  const Run second = plan(quoted(s) + " --planner coc-rrtstar --gap --json -");
+  const PlanRun second = plan(quoted(s) + " --planner coc-rrtstar --gap --json -");
   ASSERT_EQ(second.exit_code, 0) << second.err;
   EXPECT_DOUBLE_EQ(json::parse(second.out)["optimality_gap"].get<double>(), coc_gap);
 }

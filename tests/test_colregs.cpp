@@ -342,9 +342,11 @@ TEST(ColregsEncounterSuite, ColregsPlannersComplyInEveryEncounter) {
       const Voyage v = sail(s, *planner, 160);
       EXPECT_TRUE(v.reached) << planner_name << " " << name << " stopped at t = " << v.t_end;
       EXPECT_GT(v.min_gap, 0.0) << planner_name << " " << name << ": collision";
+      std::vector<double> radii;
+      for (const Ship& ship : s.ships) radii.push_back(ship.radius);
+      const auto verdicts = judgeEncounters(v.per_ship, s.vessel.radius, radii, colregsThresholds(s.params));
       for (std::size_t i = 0; i < s.ships.size(); ++i) {
-        const ComplianceVerdict verdict =
-            judgeEncounter(v.per_ship[i], s.vessel.radius, s.ships[i].radius, colregsThresholds(s.params));
+        const ComplianceVerdict& verdict = verdicts[i];
         EXPECT_TRUE(verdict.compliant) << planner_name << " " << name << " " << s.ships[i].name << " (" << verdict.type
                                        << "): " << verdict.reason << " [CPA " << verdict.cpa << " m]";
       }

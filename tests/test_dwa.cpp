@@ -209,7 +209,8 @@ TEST(DwaColregs, StandOnActsWhenRule17bAppliesAndNeverTurnsToPort) {
       EXPECT_LE(std::abs(d.command.r), kTol) << "t = " << t << ": " << d.note;
       EXPECT_NEAR(d.command.u, 10.0, 1e-9) << "t = " << t;
     } else if (cpa.tcpa > 0) {
-      EXPECT_LE(d.command.r, kTol) << "t = " << t << ": turned to port for a ship on the port side";
+      // Rule 17(c): never to port of the held course for a ship on the port side.
+      EXPECT_LE(own.heading, 1e-3) << "t = " << t << ": turned to port for a ship on the port side";
       if (d.command.r < -kTol || d.command.u < 9.9) acted = true;
     }
     own = model->step(own, d.command, {}, 0.1);
@@ -234,29 +235,36 @@ std::unique_ptr<DwaPlanner> rawDwa(const PlannerParams& p, bool dstar, bool norm
 }
 
 /// One decision in a world scaled by k: every length and speed times k, times and angles kept.
-VesselCommand decideScaled(double k, bool dstar, bool normalise) {
+/// Scene "ship": an island to port and a ship closing from starboard (both critics busy);
+/// scene "island": only an island near the edge of the dist cap, where heading and dist pull
+/// apart by amounts of different units.
+VesselCommand decideScaled(double k, bool dstar, bool normalise, bool ship_scene) {
   Scenario s = openWater();
   s.vessel.speed *= k;
   s.vessel.max_accel *= k;
   s.vessel.radius *= k;
   s.params.dwa_dist_cap *= k;
-  setIslands(s, {box(Vec2{40, 12} * k, Vec2{60, 30} * k)});
+  const double iy = ship_scene ? 12 : 66;
+  setIslands(s, {box(Vec2{40, iy} * k, Vec2{60, iy + 18} * k)});
   const auto model = makeKinematicModel(s.vessel);
   auto p = rawDwa(s.params, dstar, normalise);
-  const auto ctx = context(s, *model, ownAt({0, 0}, 0.1, 10 * k, 0.05), Vec2{80, 0} * k,
-                           {{"TS1", 5 * k, Vec2{110, -25} * k, Vec2{-6, 2} * k}});
+  std::vector<ObservedShip> ships;
+  if (ship_scene) ships.push_back({"TS1", 5 * k, Vec2{110, -25} * k, Vec2{-6, 2} * k});
+  const auto ctx = context(s, *model, ownAt({0, 0}, 0.1, 10 * k, 0.05), Vec2{80, ship_scene ? 0.0 : 30.0} * k, ships);
   return p->decide(ctx).command;
 }
 
 TEST(DwaCritics, AreNormalisedSoScalingEveryDistanceLeavesTheChoice) {
-  for (bool dstar : {false, true}) {
-    const VesselCommand a = decideScaled(1, dstar, true), b = decideScaled(10, dstar, true);
-    EXPECT_NEAR(a.r, b.r, 1e-12) << (dstar ? "dstar" : "dist");
-    EXPECT_NEAR(a.u * 10, b.u, 1e-9) << (dstar ? "dstar" : "dist");
-  }
-  // Without normalisation the same weights pick differently at the two scales.
-  const VesselCommand a = decideScaled(1, false, false), b = decideScaled(10, false, false);
-  EXPECT_FALSE(std::abs(a.r - b.r) < 1e-12 && std::abs(a.u * 10 - b.u) < 1e-9);
+  for (bool ship_scene : {true, false})
+    for (bool dstar : {false, true}) {
+      const VesselCommand a = decideScaled(1, dstar, true, ship_scene), b = decideScaled(10, dstar, true, ship_scene);
+      EXPECT_NEAR(a.r, b.r, 1e-12) << (dstar ? "dstar" : "dist") << ship_scene;
+      EXPECT_NEAR(a.u * 10, b.u, 1e-9) << (dstar ? "dstar" : "dist") << ship_scene;
+    }
+  // Without normalisation the same weights pick differently at the two scales (metres of
+  // clearance against radians of heading error).
+  const VesselCommand a = decideScaled(1, false, false, false), b = decideScaled(10, false, false, false);
+  EXPECT_NE(a.r, b.r);
 }
 
 // ---------------------------------------------------------------- D* (eqs. 18-19)
@@ -298,7 +306,7 @@ TEST(DwaDStar, SpeedFactorOfEq19OverTheObstaclesInPlay) {
   dstar.prepare(ctx, cands, hints);
   EXPECT_DOUBLE_EQ(dstar.speedFactors()[0], 8.0 / 10.0);
   EXPECT_DOUBLE_EQ(dstar.speedFactors()[1], 8.0 / 14.0);
-  EXPECT_DOUBLE_EQ(dstar.speedFactors()[2], 0.0);  // beyond 2 x cap from every sample: not in play
+  EXPECT_DOUBLE_EQ(dstar.speedFactors()[2], 0.0);  // beyond the cap from every sample: not in play
   EXPECT_DOUBLE_EQ(dstar.score(cands[0]), 30.0 * 8.0 / 14.0);
 }
 

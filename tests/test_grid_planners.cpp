@@ -206,8 +206,10 @@ TEST(GridPlanners, WalledInGoalIsInfeasibleQuickly) {
     EXPECT_TRUE(r.path.empty()) << name;
     EXPECT_NE(r.message.find("no route"), std::string::npos) << name << ": " << r.message;
     EXPECT_NE(r.message.find("walled in"), std::string::npos) << name << ": " << r.message;
-    // Each lattice cell is expanded at most about once: the search ends, it does not hang.
-    EXPECT_LT(r.compute_time, 30.0) << name;
+    // Each lattice cell is expanded at most once (400 m / 2.5 m = 160 cells a side at the
+    // finest, the reference's): the search ends by exhausting the reachable water, it does not hang.
+    EXPECT_GT(r.iterations, 1000u) << name;
+    EXPECT_LE(r.iterations, 160u * 160u + 2u) << name;
   }
 }
 
@@ -247,6 +249,19 @@ TEST(GridPlanners, GoalInsideAnIslandEndsWithinTheTolerance) {
     expectValidPath(r, s);
     EXPECT_FALSE(s.inflated_islands.inside(r.path.back())) << name;
   }
+}
+
+TEST(GridPlanners, GoalInANarrowSlotIsReachedWithinTheTolerance) {
+  // The goal is free water in a 2 m slot between two rocks: no 8-connected cell centre sees it
+  // (astar ends at a centre within the tolerance); the longer time-planner moves reach it.
+  Scenario s = openWater({0, 0}, {200, 200}, std::make_shared<UniformField>(Vec2{0, 0}), {20, 20}, {100, 100});
+  setIslands(s, {rect(95, 90, 105, 99), rect(95, 101, 105, 110)}, 1.0);
+  for (const char* name : kGridPlanners) {
+    const PlanResult r = run(name, s);
+    expectValidPath(r, s);
+  }
+  EXPECT_NE(run("astar", s).path.back(), s.goal.position);
+  EXPECT_EQ(run("astar-time", s).path.back(), s.goal.position);
 }
 
 TEST(GridPlanners, ExpansionBudgetEndsTheSearchWithAMessage) {
@@ -400,5 +415,5 @@ TEST(LongGridSceneOne, DefaultFiguresAndOrdering) {
   EXPECT_LE(r["astar-time"].sailing_time, r["reference"].sailing_time * 1.005);
   EXPECT_LE(r["astar-time"].sailing_time, r["astar"].sailing_time);
   EXPECT_LT(r["astar-bspline"].path_length, r["astar"].path_length);
-  EXPECT_LT(r["astar-time"].compute_time, r["reference"].compute_time);
+  EXPECT_LT(r["astar-time"].iterations, r["reference"].iterations);  // far less compute, counted deterministically
 }

@@ -49,7 +49,7 @@ TEST_P(OmplPlannerTest, ReturnsCollisionFreePathWithFiniteSailingTime) {
   EXPECT_EQ(r.planner, GetParam());
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_EQ(r.path.front(), request.start);
-  EXPECT_LE(distance(r.path.back(), request.goal), request.goal_tolerance + 1e-9);
+  EXPECT_EQ(r.path.back(), request.goal);  // the goal itself, like every usvplan planner
   for (std::size_t i = 1; i < r.path.size(); ++i) {
     EXPECT_TRUE(s.bounds.contains(r.path[i]));
     EXPECT_TRUE(s.inflated_islands.segmentFree(r.path[i - 1], r.path[i])) << "leg " << i;

@@ -590,5 +590,110 @@ TEST(AisReader, RefusesAMissingColumnAndBadValues) {
             std::string::npos);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Scenario keys: current.grid, coastlines, ais (the loader's real-data hook)
+
+/// A scenario around kOslo with the given extra YAML; files resolve against `dir`.
+Scenario loadWith(const fs::path& dir, const std::string& extra) {
+  const std::string yaml = R"(format: 1
+bounds: [[-4000, -4000], [4000, 4000]]
+start: {position: [-3500, 0], heading: 0}
+goal: {position: [3500, 500], tolerance: 20}
+vessel: {speed: 5}
+)" + extra;
+  return loadScenarioFromString(yaml, dir, "scene.yaml");
+}
+
+TEST(RealDataScenario, GridSummedWithUniformAndNoOriginForMetres) {
+  const fs::path dir = scratch();
+  ncgen(dir, "xy", slurp(kData / "currents_xy.cdl"));
+  const Scenario s = loadWith(dir, "current: {uniform: [0.1, 0], grid: {file: xy.nc}}\n");
+  EXPECT_NEAR(s.current->at({500, 0}, 0).x, 0.5 + 0.1, 1e-6);
+  EXPECT_NEAR(s.current->at({500, 0}, 0).y, 0.25, 1e-6);
+  EXPECT_FALSE(s.current->hasData({1000, 1000}, 0));  // the grid's missing node
+  EXPECT_FALSE(s.current->hasData({3000, 0}, 0));     // beyond the grid
+  EXPECT_FALSE(s.start_utc);
+}
+
+TEST(RealDataScenario, CoastlinesAndAisShareTheGridClock) {
+  const fs::path dir = scratch();
+  ncgen(dir, "latlon", slurp(kData / "currents_latlon.cdl"));
+  const Scenario s = loadWith(dir, fmt::format(R"(origin: {{lat: 59.9, lon: 10.6}}
+current: {{grid: {{file: latlon.nc, u: uo, v: vo, depth: 0, start_time: "2024-01-01T03:00:00Z"}}}}
+obstacles: {{inflation: 1.0, static: [{{circle: {{center: [0, -1000], radius: 50}}}}]}}
+coastlines: [{{file: {}, tolerance: 0}}]
+ais: {{file: {}, max_ships: 3}}
+)",
+                                                (kData / "coast.geojson").string(), (kData / "ais.csv").string()));
+  EXPECT_EQ(s.islands.size(), 1u + 5u);
+  ASSERT_EQ(s.ships.size(), 3u);
+  EXPECT_EQ(formatUtcTime(*s.start_utc), "2024-01-01T03:00:00Z");
+  EXPECT_EQ(s.ships[0].track.times().front(), -3.0 * 3600.0);  // the ferry's 00:00 report
+  EXPECT_NEAR(s.current->at({0, 0}, 0).x, 0.315, 1e-4);
+  EXPECT_TRUE(s.current->timeVarying());
+  EXPECT_FALSE(s.notes.empty());
+}
+
+TEST(RealDataScenario, ReaderErrorsNameTheKeyAndTheDataFile) {
+  const fs::path dir = scratch();
+  const fs::path nc = ncgen(dir, "xy", slurp(kData / "currents_xy.cdl"));
+  const std::string e = refusal([&] { loadWith(dir, "current: {grid: {file: xy.nc, u: uo}}\n"); });
+  EXPECT_EQ(e.rfind("scene.yaml: current.grid: ", 0), 0u) << e;
+  EXPECT_NE(e.find(nc.string() + ": no variable 'uo'"), std::string::npos) << e;
+  const std::string clock = refusal([&] {
+    loadWith(dir, "origin: {lat: 59.9, lon: 10.6}\ncurrent: {grid: {file: xy.nc, start_time: \"2024-01-01T00:00:00Z\"}}\n"
+                  "ais: {file: " + (kData / "ais.csv").string() + ", start_time: \"2024-01-01T01:00:00Z\"}\n");
+  });
+  EXPECT_NE(clock.find("ais.start_time: differs from current.grid.start_time"), std::string::npos) << clock;
+  EXPECT_NE(refusal([&] { loadWith(dir, "ais: {file: ais.csv}\n"); }).find("needs origin"), std::string::npos);
+  EXPECT_NE(refusal([&] { loadWith(dir, "coastlines: [{file: a.geojson, simplify: 3}]\n"); }).find("unknown key"),
+            std::string::npos);
+}
+
+TEST(RealDataScenario, StartOnACoastlineIslandIsRefusedAndFallbackIsUsed) {
+  const fs::path dir = scratch();
+  fs::copy_file(kData / "coast.geojson", dir / "copy.geojson");
+  // The start (-3500, 0) is outside every fixture polygon; move it onto the mainland (y < -2300).
+  const std::string yaml = R"(format: 1
+origin: {lat: 59.9, lon: 10.6}
+bounds: [[-4000, -4000], [4000, 4000]]
+start: {position: [0, -3000]}
+goal: {position: [3500, 500]}
+vessel: {speed: 5}
+coastlines: [{file: missing.shp, fallback: copy.geojson}]
+)";
+  const std::string e = refusal([&] { loadScenarioFromString(yaml, dir, "scene.yaml"); });
+  EXPECT_NE(e.find("start.position"), std::string::npos) << e;
+  EXPECT_NE(e.find("from coastlines[0] polygon 4"), std::string::npos) << e;
+  const Scenario s = loadWith(dir, "origin: {lat: 59.9, lon: 10.6}\ncoastlines: [{file: missing.shp, fallback: copy.geojson}]\n");
+  EXPECT_EQ(s.islands.size(), 5u);
+  EXPECT_NE(s.notes.front().find("not found; using the fallback"), std::string::npos);
+}
+
+TEST(RealDataScenario, DemoCoastLoads) {
+  const Scenario s = loadScenario(fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "demo-coast" / "demo.yaml");
+  EXPECT_GE(s.islands.size(), 3u);  // Zealand, Funen, Langeland (and a corner of Aeroe)
+  EXPECT_EQ(s.ships.size(), 3u);
+  EXPECT_TRUE(s.current->timeVarying());
+  EXPECT_TRUE(s.current->hasData(s.start.position, 0));
+  EXPECT_FALSE(s.current->hasData({-20000, 10000}, 0));  // on Funen
+  EXPECT_EQ(formatUtcTime(*s.start_utc), "2024-01-01T00:00:00Z");
+}
+
+TEST(RealDataScenario, DemoCoastExtractMatchesTheSystemGshhs) {
+  const fs::path gshhs = "/usr/share/cartopy/data/shapefiles/gshhs/c/GSHHS_c_L1.shp";
+  if (!fs::exists(gshhs)) GTEST_SKIP() << gshhs << " not installed (python-cartopy-data)";
+  const fs::path demo = fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "demo-coast";
+  const Bounds bounds{{-25000, -40000}, {25000, 45000}};
+  const LocalProjection proj({55.2, 10.85});
+  CoastlineOptions o;
+  o.tolerance = 100;
+  const Coastline system = readCoastline(gshhs, bounds, proj, o);
+  const Coastline copy = readCoastline(demo / "gshhs-great-belt.geojson", bounds, proj, o);
+  ASSERT_EQ(system.land.size(), copy.land.size());
+  for (std::size_t i = 0; i < system.land.size(); ++i)
+    EXPECT_NEAR(polygonArea(system.land[i]), polygonArea(copy.land[i]), 1e-6 * polygonArea(system.land[i])) << i;
+}
+
 }  // namespace
 }  // namespace usvplan

@@ -2,6 +2,7 @@
 // loop on scene 1 against the global plan's own time estimate, and determinism by seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -83,8 +84,8 @@ TEST(SimCollision, OneEventPerContact) {
   EXPECT_FALSE(latch.update(StepInterval{0.0, 1.0}));  // still touching
   EXPECT_FALSE(latch.update(StepInterval{0.0, 0.3}));  // parts inside the step
   EXPECT_FALSE(latch.update(std::nullopt));
-  EXPECT_TRUE(latch.update(StepInterval{0.2, 1.0}));   // a second contact
-  EXPECT_TRUE(latch.update(StepInterval{0.5, 1.0}));   // apart at the step boundary, touching again
+  EXPECT_TRUE(latch.update(StepInterval{0.2, 1.0}));  // a second contact
+  EXPECT_TRUE(latch.update(StepInterval{0.5, 1.0}));  // apart at the step boundary, touching again
 }
 
 // --- encounter_metrics.hpp ---
@@ -180,6 +181,32 @@ TEST_P(SimScene1, PathFollowerSailsThePlannedTime) {
   EXPECT_GT(r.local_compute_time, 0.0);
 }
 INSTANTIATE_TEST_SUITE_P(CurrentAware, SimScene1, ::testing::Values("astar-time", "coc-rrtstar"));
+
+TEST(SimLoop, Scene1WithTheThreeDofModel) {
+  // The dynamic model skids in turns and holds at most 0.59 rad/s, yet follows the plan as closely.
+  Scenario s = scene("scene1-currents.yaml");
+  s.vessel.model.enabled = true;  // what `vessel.model: 3dof` sets
+  SimRequest req;
+  req.scenario = &s;
+  req.global_planner = "coc-rrtstar";
+  req.local_planner = "none";
+  const SimResult r = simulate(req);
+  EXPECT_EQ(r.vessel_model, "3dof");
+  ASSERT_TRUE(r.reached_goal) << r.message;
+  const double planned = r.first_plan.sailing_time;
+  EXPECT_NEAR(r.sailing_time, planned, 0.05 * planned);
+  EXPECT_EQ(r.collisions, 0);
+  // The sway the kinematic model never has shows in the track: somewhere the velocity through
+  // the water points more than 3 degrees off the heading (drift angle).
+  double max_drift = 0.0;
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+    const TrajectorySample &a = r.trajectory[i - 1], &b = r.trajectory[i];
+    const Vec2 water = Vec2{b.x - a.x, b.y - a.y} / (b.t - a.t) - s.current->at({a.x, a.y}, a.t);
+    const double mean_heading = a.heading + 0.5 * angleDiff(b.heading, a.heading);
+    max_drift = std::max(max_drift, std::abs(angleDiff(water.angle(), mean_heading)));
+  }
+  EXPECT_GT(max_drift, 0.05);
+}
 
 TEST(SimLoop, Scene3ReplansOnTheLiveFieldAndIsDeterministic) {
   const Scenario s = scene("scene3-dynamic.yaml");

@@ -32,7 +32,7 @@ TEST(VesselKinematic, OneLongStepEqualsManyShortOnes) {
   const auto m = makeKinematicModel(paperSpec());
   VesselState a, b;
   a.u = b.u = 2.0;
-  const VesselCommand cmd{9.0, -0.7};  // ramps in u and r, then a steady arc
+  const VesselCommand cmd{9.0, -0.7};     // ramps in u and r, then a steady arc
   a = m->step(a, cmd, {0.3, -0.2}, 4.0);  // u ramps for 3.5 s, r for 0.44 s
   for (int i = 0; i < 400; ++i) b = m->step(b, cmd, {0.3, -0.2}, 0.01);
   EXPECT_NEAR(a.position.x, b.position.x, 1e-9);
@@ -114,9 +114,9 @@ TEST(VesselThreeDof, SteadyTurnRadiusIsSpeedOverYawRate) {
   const double diameter = simulatedTurningDiameter(m, u, r);
   const SteadyTurn st = m.steadyTurn(u, r);
   EXPECT_FALSE(st.thrust_limited);
-  EXPECT_NEAR(diameter / 2.0, u / r, 0.05 * u / r);                       // within 5% of u/r
-  EXPECT_NEAR(diameter / 2.0, st.radius, 0.005 * st.radius);              // and the drift-exact form
-  EXPECT_GT(st.radius, u / r);                                            // sway drift widens the circle
+  EXPECT_NEAR(diameter / 2.0, u / r, 0.05 * u / r);           // within 5% of u/r
+  EXPECT_NEAR(diameter / 2.0, st.radius, 0.005 * st.radius);  // and the drift-exact form
+  EXPECT_GT(st.radius, u / r);                                // sway drift widens the circle
 }
 
 TEST(VesselThreeDof, ManoeuvresMatchClosedForms) {
@@ -132,7 +132,7 @@ TEST(VesselThreeDof, ManoeuvresMatchClosedForms) {
   // Crash stop from 10 m/s by hand: the closed form must be between the bounds given by
   // replacing the damping with its extremes over [0, 10] m/s.
   const double F = -m.params().fx_min, mass = m.params().mass;
-  EXPECT_LT(m.crashStopDistance(10.0), mass * 100.0 / (2.0 * F));  // thrust alone (no damping)
+  EXPECT_LT(m.crashStopDistance(10.0), mass * 100.0 / (2.0 * F));         // thrust alone (no damping)
   EXPECT_GT(m.crashStopTime(10.0), mass * 10.0 / (F + 500.0 + 13500.0));  // all damping at its largest
 }
 

@@ -23,7 +23,16 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kCurrentGridSpacing = 5.0;  ///< m: the strongest-current scan's grid
+constexpr double kCurrentGridSpacing = 5.0;     ///< m: the strongest-current scan's grid...
+constexpr double kCurrentGridMaxPoints = 1e6;  ///< ...coarsened (doubling) on maps larger than this
+
+/// 5 m, doubled until the grid over `b` has at most kCurrentGridMaxPoints nodes: a 50 km chart
+/// at 5 m would be 10^8 field evaluations, a minute of work for a summary.
+double currentGridSpacing(const Bounds& b) {
+  double h = kCurrentGridSpacing;
+  while ((std::floor(b.width() / h) + 1) * (std::floor(b.height() / h) + 1) > kCurrentGridMaxPoints) h *= 2.0;
+  return h;
+}
 
 struct ShipSummary {
   std::string name;
@@ -35,6 +44,7 @@ struct ShipSummary {
 struct CurrentSummary {
   std::string kind;  ///< none, uniform, eddies, time-varying eddies, field
   std::size_t eddies{0};
+  double grid_spacing{kCurrentGridSpacing};  ///< m, of the strongest-current scan
   std::vector<std::string> models;  ///< distinct eddy models, in order of first use
   FieldMaximum strongest;
   bool exceeds_vessel{false};
@@ -76,7 +86,8 @@ CurrentSummary summariseCurrent(const Scenario& s) {
     c.kind = "field";
   }
   // At t = 0: for a time-varying field that is the first epoch, the one the planner starts on.
-  c.strongest = strongestCurrent(field, s.bounds, kCurrentGridSpacing, 0.0);
+  c.grid_spacing = currentGridSpacing(s.bounds);
+  c.strongest = strongestCurrent(field, s.bounds, c.grid_spacing, 0.0);
   c.exceeds_vessel = c.strongest.speed > s.vessel.speed;
   return c;
 }
@@ -126,7 +137,7 @@ json toJson(const Scenario& s, const Summary& sum) {
   json current = {{"kind", sum.current.kind},
                   {"eddies", sum.current.eddies},
                   {"eddy_models", sum.current.models},
-                  {"grid_spacing", kCurrentGridSpacing},
+                  {"grid_spacing", sum.current.grid_spacing},
                   {"strongest", {{"speed", sum.current.strongest.speed}, {"where", point(sum.current.strongest.where)}, {"t", 0.0}}},
                   {"exceeds_vessel_speed", sum.current.exceeds_vessel}};
   if (const auto& v = sum.current.variation)
@@ -152,6 +163,8 @@ json toJson(const Scenario& s, const Summary& sum) {
         {"feasible", std::isfinite(sum.line.sailing_time)},
         {"blocked", !sum.line.blocking_islands.empty()},
         {"blocking_islands", sum.line.blocking_islands}}},
+      {"start_utc", s.start_utc ? json(*s.start_utc) : json(nullptr)},
+      {"notes", s.notes},
       {"warnings", sum.warnings},
   };
 }
@@ -185,10 +198,10 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
   out << fmt::format("current   {}\n", kind);
   if (c.strongest.speed > 0.0)
     out << fmt::format("          strongest {:.3f} m/s at ({}, {}) on a {} m grid{}; {} the vessel's {} m/s\n",
-                       c.strongest.speed, c.strongest.where.x, c.strongest.where.y, kCurrentGridSpacing,
+                       c.strongest.speed, c.strongest.where.x, c.strongest.where.y, c.grid_spacing,
                        c.variation ? " at t = 0" : "", c.exceeds_vessel ? "EXCEEDS" : "below", s.vessel.speed);
   else
-    out << fmt::format("          zero everywhere on a {} m grid\n", kCurrentGridSpacing);
+    out << fmt::format("          zero everywhere on a {} m grid\n", c.grid_spacing);
   const StraightLine& l = sum.line;
   out << fmt::format("straight  start -> goal {:.2f} m, still water {:.2f} s, in the current {}\n", l.length,
                      l.still_water_time, std::isfinite(l.sailing_time) ? fmt::format("{:.2f} s", l.sailing_time) : "infeasible");
@@ -199,6 +212,7 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
     for (int i : l.blocking_islands) list += (list.empty() ? "" : ", ") + std::to_string(i);
     out << fmt::format("          blocked by inflated island{} {}\n", l.blocking_islands.size() > 1 ? "s" : "", list);
   }
+  for (const std::string& n : s.notes) out << "note      " << n << '\n';
   for (const std::string& w : sum.warnings) out << "warning   " << w << '\n';
 }
 

@@ -77,9 +77,10 @@ std::string summary(const SimResult& r) {
                    r.replans);
   s += fmt::format("  CPU: global {:.3f} s, local {:.3f} s\n", r.global_compute_time, r.local_compute_time);
   for (const CollisionEvent& e : r.collision_events)
-    s += fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
+    s +=
+        fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
   for (const EncounterRecord& e : r.encounters)
-    s += fmt::format("  {}: CPA {:.1f} m at t = {:.1f} s, passed on own {}\n", e.ship, e.cpa, e.t_cpa, e.side);
+    s += fmt::format("  {}: CPA {:.1f} m at t = {:.1f} s ({} of the own ship)\n", e.ship, e.cpa, e.t_cpa, e.side);
   return s;
 }
 
@@ -101,7 +102,9 @@ int run(const SimulateOptions& o) {
   }
   const bool progress = isatty(STDERR_FILENO) != 0;
   if (progress)
-    req.progress = [](double t, double limit) { std::cerr << fmt::format("\r\33[2Ksimulating: t = {:.0f} / {:.0f} s", t, limit) << std::flush; };
+    req.progress = [](double t, double limit) {
+      std::cerr << fmt::format("\r\33[2Ksimulating: t = {:.0f} / {:.0f} s", t, limit) << std::flush;
+    };
 
   const SimResult result = simulate(req);
   if (progress) std::cerr << "\r\33[2K" << std::flush;

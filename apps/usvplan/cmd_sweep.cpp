@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "usvplan/core/error.hpp"
 #include "usvplan/global/planner.hpp"
 #include "usvplan/io/plot.hpp"
 #include "usvplan/io/scenario_loader.hpp"

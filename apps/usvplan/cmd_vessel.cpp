@@ -32,8 +32,8 @@ void printParameters(const VesselModel& model, const VesselSpec& spec) {
     fmt::print("  3-DOF preset {} (Viknes 830 after Loe 2008; see docs/simulation.md)\n", p.preset);
     fmt::print("  m {} kg, Iz {} kg m^2, X_u {}, X_|u|u {}, Y_v {}, Y_|v|v {}, N_r {}, N_rrr {}\n", p.mass, p.inertia,
                p.damp_u, p.damp_uu, p.damp_v, p.damp_vv, p.damp_r, p.damp_rrr);
-    fmt::print("  Fx in [{}, {}] N, |Fy| <= {} N at {} m; RK4 step {} s\n", p.fx_min, p.fx_max, p.fy_max,
-               p.rudder_arm, p.internal_dt);
+    fmt::print("  Fx in [{}, {}] N, |Fy| <= {} N at {} m; RK4 step {} s\n", p.fx_min, p.fx_max, p.fy_max, p.rudder_arm,
+               p.internal_dt);
   }
 }
 

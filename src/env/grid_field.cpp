@@ -21,12 +21,26 @@ struct Bracket {
 };
 constexpr std::size_t kOutside = static_cast<std::size_t>(-1);
 constexpr double kSeaShare = 0.5 - 1e-12;  // see GridCurrentField: at least half the weight on sea nodes
-Bracket bracket(const std::vector<double>& a, double q) {
+Bracket bracket(const std::vector<double>& a, double q, double step) {
   if (!(q >= a.front() && q <= a.back())) return {kOutside, 0.0};
+  if (step > 0.0) {
+    // Rounding may land one cell off at a node: the clamped fraction makes that exact.
+    const std::size_t i = std::min(static_cast<std::size_t>((q - a.front()) / step), a.size() - 2);
+    return {i, std::clamp((q - a[i]) / (a[i + 1] - a[i]), 0.0, 1.0)};
+  }
   auto it = std::upper_bound(a.begin(), a.end(), q);
   std::size_t i = it == a.begin() ? 0 : static_cast<std::size_t>(it - a.begin()) - 1;
   i = std::min(i, a.size() - 2);
   return {i, (q - a[i]) / (a[i + 1] - a[i])};
+}
+
+/// The spacing of an evenly spaced axis, or 0.
+double regularStep(const std::vector<double>& a) {
+  if (a.size() < 2) return 0.0;
+  const double step = (a.back() - a.front()) / static_cast<double>(a.size() - 1);
+  for (std::size_t i = 1; i < a.size(); ++i)
+    if (std::abs(a[i] - (a.front() + step * static_cast<double>(i))) > 1e-9 * step) return 0.0;
+  return step;
 }
 
 }  // namespace
@@ -57,6 +71,15 @@ Vec2 GridFrame::toGrid(Vec2 p) const {
   return (a * (1 - c.fx) + b * c.fx) * (1 - c.fy) + (d * (1 - c.fx) + e * c.fx) * c.fy;
 }
 
+GridFrame::Mapped GridFrame::map(Vec2 p) const {
+  if (identity()) return {p, 0.0};
+  const Cell c = cell(p);
+  const std::size_t k = c.j * nx_ + c.i;
+  const double w00 = (1 - c.fx) * (1 - c.fy), w10 = c.fx * (1 - c.fy), w01 = (1 - c.fx) * c.fy, w11 = c.fx * c.fy;
+  return {coords_[k] * w00 + coords_[k + 1] * w10 + coords_[k + nx_] * w01 + coords_[k + nx_ + 1] * w11,
+          angles_[k] * w00 + angles_[k + 1] * w10 + angles_[k + nx_] * w01 + angles_[k + nx_ + 1] * w11};
+}
+
 double GridFrame::angle(Vec2 p) const {
   if (identity()) return 0.0;
   const Cell c = cell(p);
@@ -77,15 +100,19 @@ GridCurrentField::GridCurrentField(CurrentGrid grid, GridFrame frame) : grid_(st
     throw std::invalid_argument("GridCurrentField: axes must be finite and strictly increasing");
   if (grid_.x_period < 0.0 || (grid_.x_period > 0.0 && grid_.x.back() - grid_.x.front() >= grid_.x_period))
     throw std::invalid_argument("GridCurrentField: x axis spans more than its period");
+  dx_ = regularStep(grid_.x);
+  dy_ = regularStep(grid_.y);
+  dt_ = regularStep(grid_.t);
 }
 
 GridCurrentField::Sample GridCurrentField::sample(Vec2 p, double t) const {
-  Vec2 q = frame_.toGrid(p);
+  const GridFrame::Mapped m = frame_.map(p);
+  Vec2 q = m.grid;
   if (grid_.x_period > 0.0) {
     const double x0 = grid_.x.front();
     q.x = x0 + std::fmod(std::fmod(q.x - x0, grid_.x_period) + grid_.x_period, grid_.x_period);
   }
-  const Bracket bx = bracket(grid_.x, q.x), by = bracket(grid_.y, q.y);
+  const Bracket bx = bracket(grid_.x, q.x, dx_), by = bracket(grid_.y, q.y, dy_);
   if (bx.i == kOutside || by.i == kOutside) return {};
 
   // Time: hold the first/last step outside the file's span.
@@ -99,7 +126,7 @@ GridCurrentField::Sample GridCurrentField::sample(Vec2 p, double t) const {
       k0 = nt - 2;
       ft = 1.0;
     } else {
-      const Bracket bt = bracket(grid_.t, t);
+      const Bracket bt = bracket(grid_.t, t, dt_);
       k0 = bt.i;
       ft = bt.f;
     }
@@ -130,7 +157,7 @@ GridCurrentField::Sample GridCurrentField::sample(Vec2 p, double t) const {
   // The weights of all eight nodes sum to 1; land owns the point when it holds most of it.
   if (wsum < kSeaShare) return {};
   const Vec2 c_grid{su / wsum, sv / wsum};
-  return {frame_.identity() ? c_grid : c_grid.rotated(frame_.angle(p)), true};
+  return {m.angle == 0.0 ? c_grid : c_grid.rotated(m.angle), true};
 }
 
 Vec2 GridCurrentField::at(Vec2 p, double t) const { return sample(p, t).c; }

@@ -165,7 +165,7 @@ class PathPolisher {
   /// is kept when the legs from c - stride to c + stride sail faster and stay free; h halves from
   /// h0 to h_min. stride 1 moves single vertices; larger strides bend whole stretches at once,
   /// which single-vertex moves (Gauss-Seidel on a chain) would need very many rounds to do.
-  void descend(std::size_t stride, double h0, double h_min) {
+  void descend(std::size_t stride, double h0, double h_min, const std::function<bool()>& out_of_time) {
     constexpr double k = std::numbers::sqrt2 / 2.0;
     static constexpr std::array<Vec2, 8> dirs = {Vec2{1, 0}, Vec2{0, 1}, Vec2{-1, 0}, Vec2{0, -1},
                                                  Vec2{k, k},  Vec2{-k, k}, Vec2{-k, -k}, Vec2{k, -k}};
@@ -173,6 +173,7 @@ class PathPolisher {
     if (last < 2) return;
     arrivals();
     for (std::size_t c = std::min(stride, last - 1); c < last; c += stride) {
+      if (out_of_time()) return;
       const std::size_t lo = c >= stride ? c - stride : 0, hi = std::min(c + stride, last);
       // Legs lo..hi of a candidate, departing at the arrival time at lo.
       auto stretch = [&](const std::vector<Vec2>& pts) {
@@ -234,6 +235,7 @@ class PathPolisher {
 }  // namespace
 
 void polishInSailingTime(std::vector<Vec2>& path, const PlanRequest& request, double step, int rounds,
+                         const std::function<bool()>& out_of_time,
                          std::vector<std::pair<std::string, double>>& extra) {
   if (path.size() < 2) return;
   const std::vector<Vec2> original = path;
@@ -244,7 +246,7 @@ void polishInSailingTime(std::vector<Vec2>& path, const PlanRequest& request, do
   extra.emplace_back("time_after_shortcut", polish.total());
   polish.split(step);
   for (std::size_t stride : {8u, 4u, 2u, 1u})
-    for (int r = 0; r < rounds; ++r) polish.descend(stride, step / 4.0, 0.25);
+    for (int r = 0; r < rounds; ++r) polish.descend(stride, step / 4.0, 0.25, out_of_time);
   extra.emplace_back("time_after_descent", polish.total());
   polish.shortcut();
   const double after = polish.total();

@@ -3,6 +3,7 @@
 // eqs. 7-11, SOCMFSample (Algorithm 2, eqs. 12-13), OCConstraints (Algorithm 3, eqs. 14-15) and
 // the post-processing of the best path in sailing time. The loop they plug into is
 // sampling_planner.hpp's, shared with rrtstar.
+#include <functional>
 #include <vector>
 
 #include "sampling_planner.hpp"
@@ -72,8 +73,10 @@ class OcConstraints final : public StateConstraint {
 ///  3. `rounds` rounds of moving each interior vertex downhill in sailing time (pattern search,
 ///     steps from step/4 down to 0.25 m);
 ///  4. shortcut again.
-/// Appends the sailing time after each stage to `extra`. Deterministic (no random choice).
+/// Appends the sailing time after each stage to `extra`. Deterministic (no random choice); when
+/// `out_of_time()` turns true the descent stops where it is (every accepted move keeps the path valid).
 void polishInSailingTime(std::vector<Vec2>& path, const PlanRequest& request, double step, int rounds,
+                         const std::function<bool()>& out_of_time,
                          std::vector<std::pair<std::string, double>>& extra);
 
 }  // namespace usvplan::detail

@@ -305,6 +305,9 @@ SearchOutcome latticeSearch(const PlanRequest& req, Lattice& L, const SearchSpec
     relax(u, pu, kGoal, goal, timed ? d / hs : d, [&] { return legCost(pu, goal, gu); }, false);
   };
 
+  // A free goal that no leg reaches (it hugs an outline) still counts as reached at the first
+  // centre popped within the tolerance, once the search has run out of everything else.
+  int fallback = -1;
   g[static_cast<std::size_t>(kStart)] = 0.0;
   out.generated = 1;
   open.push({heuristic(start), 0.0, kStart});
@@ -316,11 +319,13 @@ SearchOutcome latticeSearch(const PlanRequest& req, Lattice& L, const SearchSpec
     const int u = e.node;
     if (e.g > g[static_cast<std::size_t>(u)]) continue;  // stale duplicate (decrease-key by duplicates)
     const Vec2 pu = position(u);
-    if (u == kGoal || (!goal_free && distance(pu, goal) <= tol)) {
+    const bool in_tolerance = u < n && distance(pu, goal) <= tol;
+    if (u == kGoal || (!goal_free && in_tolerance)) {
       reconstruct(u);
       recordTree();
       return out;
     }
+    if (in_tolerance && fallback < 0) fallback = u;
     if (budget.iterations && out.expansions >= *budget.iterations) {
       out.stop = SearchStop::IterationBudget;
       break;
@@ -368,7 +373,10 @@ SearchOutcome latticeSearch(const PlanRequest& req, Lattice& L, const SearchSpec
     }
     connectGoal(u, pu);
   }
-  if (open.empty()) out.stop = SearchStop::Exhausted;
+  if (open.empty()) {
+    out.stop = SearchStop::Exhausted;
+    if (fallback >= 0) reconstruct(fallback);
+  }
   recordTree();
   return out;
 }

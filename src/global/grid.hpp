@@ -96,8 +96,9 @@ struct SearchOutcome {
 };
 
 /// A* on the lattice from request.start to request.goal (exactly, when the goal is free water;
-/// else to the first cell centre within the goal tolerance). The start and goal join the
-/// lattice through every free centre within the longest move (at least one cell).
+/// else to the first cell centre within the goal tolerance, which is also the answer when no
+/// leg reaches a free goal). The start and goal join the lattice through every free centre
+/// within the longest move (at least one cell).
 SearchOutcome latticeSearch(const PlanRequest& request, Lattice& lattice, const SearchSpec& spec);
 
 /// Throws InputError for a malformed request (no scenario, non-finite points, bad tolerance).

@@ -7,7 +7,7 @@
 //   motions    ObstacleMap::segmentFree on the inflated islands: exact segments, no stepping
 //   objective  eq. 6 sailing time of the leg in the direction of travel, +inf where the current
 //              forbids it; asymmetric (isSymmetric() false); heuristics |b - a| / (V + c_max)
-//   goal       GoalState at the goal with the request's tolerance
+//   goal       GoalState at the goal point (threshold 0: the path ends at the goal, as usvplan's do)
 //
 // Why the current lives in the objective and not in the motion validator: RRTstar reuses a
 // validity check made nbh -> new when it rewires new -> nbh, so a direction-dependent validator
@@ -252,7 +252,9 @@ OmplProblem makeProblem(const Scenario& s, const PlanRequest& request, const std
   pdef->addStartState(start);
   auto goal = std::make_shared<ob::GoalState>(si);
   goal->setState(goal_state);
-  goal->setThreshold(request.goal_tolerance);
+  // The goal point itself, not the tolerance disc: every usvplan planner ends its path at the
+  // goal, and RRTstar stopping on the near rim of a 10 m disc would gain ~1 s on scene 1.
+  goal->setThreshold(0.0);
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<SailingTimeObjective>(si, s, request.t0, top_speed));
   return {si, pdef, top_speed};

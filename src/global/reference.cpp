@@ -52,8 +52,11 @@ class ReferencePlanner final : public GlobalPlanner {
                {"compute_time_h", fine.cpu},
                {"current_max", bound.current_max}};
 
-    // The discretisation check: the same solve on the 2h lattice.
-    LatticeSolve coarse = solve(req, 2.0 * h, bound, clock);
+    // The discretisation check: the same solve on the 2h lattice, on what is left of the
+    // expansion budget (the iteration budget covers both solves).
+    PlanRequest rest = req;
+    if (rest.budget.iterations) *rest.budget.iterations -= fine.search.expansions;
+    LatticeSolve coarse = solve(rest, 2.0 * h, bound, clock);
     r.iterations += coarse.search.expansions;
     std::string note;
     if (coarse.search.found()) {

@@ -44,13 +44,14 @@ std::unique_ptr<GlobalPlanner> makeCocRrtStar(const PlannerParams& p) {
     SamplingParts parts;
     parts.sampler = std::make_unique<SocmfSampler>(*r.scenario, p);
     parts.constraint = std::make_unique<OcConstraints>(*r.scenario->current, p);
-    parts.cost = std::make_unique<SailingTimeCost>(*r.scenario, p.tree_sublength);
+    parts.cost = std::make_unique<SailingTimeCost>(*r.scenario, p.tree_sublength, r.t0);
     return parts;
   };
   const int rounds = static_cast<int>(std::lround(p.polish_rounds));
   spec.post_process = [step = p.step, rounds](std::vector<Vec2>& path, const PlanRequest& r,
+                                              const std::function<bool()>& out_of_time,
                                               std::vector<std::pair<std::string, double>>& extra) {
-    polishInSailingTime(path, r, step, rounds, extra);
+    polishInSailingTime(path, r, step, rounds, out_of_time, extra);
   };
   return std::make_unique<SamplingPlanner>(std::move(spec), p);
 }

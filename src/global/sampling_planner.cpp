@@ -14,26 +14,51 @@ namespace usvplan::detail {
 // ---------------------------------------------------------------------------------------------
 // Parts
 
-double currentSpeedBound(const Scenario& scenario, double t0) {
-  const CurrentField& field = *scenario.current;
-  // The strongest current on a 100 x 100 grid over the bounds, padded by 15%. Not a proof: a
-  // low bound can only make ChooseParent or Rewire skip a leg that would have helped (cost
-  // optimality, never a wrong path); summing the eddies' peak speeds would be a proof but three
-  // times too loose to prune anything in scene 1.
-  const double h = std::max(scenario.bounds.width(), scenario.bounds.height()) / 100.0;
-  double bound = 1.15 * strongestCurrent(field, scenario.bounds, h > 0.0 ? h : 1.0, t0).speed;
-  if (const auto* varying = dynamic_cast<const TimeVaryingEddyField*>(&field)) {
-    // The eddies move and change strength over time: allow for each at its strongest.
-    for (const Eddy& e : varying->home()) bound += e.withPeakSpeed(varying->variation().peak_hi).peakSpeed();
-  }
-  return bound;
+CurrentSpeedGrid::CurrentSpeedGrid(const Scenario& scenario, double t0, double cell, double spacing)
+    : origin_(scenario.bounds.min), cell_(cell) {
+  const Bounds& b = scenario.bounds;
+  nx_ = std::max(1, static_cast<int>(std::ceil(b.width() / cell)));
+  ny_ = std::max(1, static_cast<int>(std::ceil(b.height() / cell)));
+  const int per = std::max(1, static_cast<int>(std::ceil(cell / spacing)));  // samples per cell side
+  const double h = cell / per;
+  // One lattice of samples, shared by neighbouring cells along their common edges.
+  const int sx = nx_ * per + 1, sy = ny_ * per + 1;
+  std::vector<double> speed(static_cast<std::size_t>(sx) * static_cast<std::size_t>(sy));
+  for (int j = 0; j < sy; ++j)
+    for (int i = 0; i < sx; ++i)
+      speed[static_cast<std::size_t>(j) * static_cast<std::size_t>(sx) + static_cast<std::size_t>(i)] =
+          scenario.current->at(origin_ + Vec2{i * h, j * h}, t0).norm();
+  double extra = 0.0;
+  if (const auto* varying = dynamic_cast<const TimeVaryingEddyField*>(scenario.current.get()))
+    for (const Eddy& e : varying->home()) extra += e.withPeakSpeed(varying->variation().peak_hi).peakSpeed();
+  bound_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), 0.0);
+  for (int cy = 0; cy < ny_; ++cy)
+    for (int cx = 0; cx < nx_; ++cx) {
+      double m = 0.0;
+      for (int j = cy * per; j <= (cy + 1) * per; ++j)
+        for (int i = cx * per; i <= (cx + 1) * per; ++i)
+          m = std::max(m, speed[static_cast<std::size_t>(j) * static_cast<std::size_t>(sx) + static_cast<std::size_t>(i)]);
+      const double v = 1.15 * m + extra;
+      bound_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx)] = v;
+      overall_ = std::max(overall_, v);
+    }
 }
 
-SailingTimeCost::SailingTimeCost(const Scenario& scenario, double sublength)
-    : field_(*scenario.current),
-      speed_(scenario.vessel.speed),
-      sublength_(sublength),
-      inv_top_speed_(1.0 / (scenario.vessel.speed + currentSpeedBound(scenario, 0.0))) {}
+double CurrentSpeedGrid::maxOver(Vec2 lo, Vec2 hi) const {
+  auto cellOf = [&](double v, double o, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - o) / cell_)), 0, n - 1);
+  };
+  const int x0 = cellOf(lo.x, origin_.x, nx_), x1 = cellOf(hi.x, origin_.x, nx_);
+  const int y0 = cellOf(lo.y, origin_.y, ny_), y1 = cellOf(hi.y, origin_.y, ny_);
+  double m = 0.0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      m = std::max(m, bound_[static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(x)]);
+  return m;
+}
+
+SailingTimeCost::SailingTimeCost(const Scenario& scenario, double sublength, double t0)
+    : field_(*scenario.current), speed_(scenario.vessel.speed), sublength_(sublength), grid_(scenario, t0) {}
 
 double SailingTimeCost::leg(Vec2 a, Vec2 b, double t) const { return legTime(field_, a, b, speed_, t, sublength_); }
 
@@ -122,9 +147,9 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
 
   PlanningTree tree;
   tree.add(request.start, PlanningTree::kNoParent, 0.0);
-  const SearchView view{tree, request, [&](int i) {
-                          return request.t0 + (cost.measuresTime() ? tree.cost(i) : 0.0);
-                        }};
+  const bool cost_is_time = cost.measuresTime();
+  auto clock = [&](int i) { return request.t0 + (cost_is_time ? tree.cost(i) : 0.0); };
+  const SearchView view{tree, request, clock};
   std::vector<int> goal_nodes;
   if (distance(request.start, request.goal) <= request.goal_tolerance) goal_nodes.push_back(0);
 
@@ -161,21 +186,26 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
     if (parts.constraint && !parts.constraint->accept(q_new, view, rng)) continue;  // OCConstraints
 
     int parent = near;
-    double new_cost = tree.cost(near) + cost.leg(p_near, q_new, view.clock(near));
+    double per_metre = 0.0;
+    double new_cost = tree.cost(near) + cost.leg(p_near, q_new, clock(near));
     if (spec_.optimise) {
       // ChooseParent: candidates in order of their optimistic cost, stop once none can win.
       const double n = static_cast<double>(tree.size() + 1);
       const double radius = std::min(gamma * std::sqrt(std::log(n) / n), range);
       tree.within(q_new, radius, neighbours);
+      // One bound per metre for every leg in this neighbourhood (near may lie outside the radius).
+      const double reach = std::max(radius, distance(p_near, q_new));
+      per_metre = cost.perMetreBound(q_new - Vec2{reach, reach}, q_new + Vec2{reach, reach});
       candidates.clear();
       for (int nb : neighbours)
-        if (nb != near) candidates.push_back({tree.cost(nb) + cost.lowerBound(tree.position(nb), q_new), nb});
+        if (nb != near)
+          candidates.push_back({tree.cost(nb) + per_metre * std::sqrt((tree.position(nb) - q_new).squaredNorm()), nb});
       std::sort(candidates.begin(), candidates.end(),
                 [](const Candidate& a, const Candidate& b) { return a.bound < b.bound || (a.bound == b.bound && a.node < b.node); });
       for (const Candidate& c : candidates) {
         if (c.bound >= new_cost) break;
         const Vec2 p = tree.position(c.node);
-        const double through = tree.cost(c.node) + cost.leg(p, q_new, view.clock(c.node));
+        const double through = tree.cost(c.node) + cost.leg(p, q_new, clock(c.node));
         if (through < new_cost && obstacles.segmentFree(p, q_new)) {
           new_cost = through;
           parent = c.node;
@@ -188,11 +218,11 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
 
     if (spec_.optimise) {
       // Rewire: q_new -> neighbour, in the direction of travel.
-      const double t_new = view.clock(added);
+      const double t_new = clock(added);
       for (int nb : neighbours) {
         if (nb == parent) continue;
         const Vec2 p = tree.position(nb);
-        if (new_cost + cost.lowerBound(q_new, p) >= tree.cost(nb)) continue;
+        if (new_cost + per_metre * std::sqrt((p - q_new).squaredNorm()) >= tree.cost(nb)) continue;
         const double via = new_cost + cost.leg(q_new, p, t_new);
         if (via < tree.cost(nb) && obstacles.segmentFree(q_new, p)) tree.reparent(nb, added, via);
       }
@@ -208,7 +238,7 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
     const Vec2 p = tree.position(g);
     GoalChoice c{g, false, tree.cost(g)};
     if (p != request.goal && obstacles.segmentFree(p, request.goal)) {
-      const double leg = cost.leg(p, request.goal, view.clock(g));
+      const double leg = cost.leg(p, request.goal, clock(g));
       if (std::isfinite(leg)) c = {g, true, tree.cost(g) + leg};
     }
     if (c.cost < best.cost) best = c;
@@ -222,7 +252,12 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
   if (best.final_leg) result.path.push_back(request.goal);
   result.extra.emplace_back("tree_path_cost", best.cost);
   result.extra.emplace_back("goal_region_nodes", static_cast<double>(goal_nodes.size()));
-  if (spec_.post_process) spec_.post_process(result.path, request, result.extra);
+  if (spec_.post_process) {
+    const std::function<bool()> out_of_time = [&] {
+      return request.budget.time_limit && watch.cpu() >= *request.budget.time_limit;
+    };
+    spec_.post_process(result.path, request, out_of_time, result.extra);
+  }
   result.feasible = true;
   return finish(budget_note);
 }

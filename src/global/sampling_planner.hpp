@@ -13,6 +13,7 @@
 // ChooseParent among the nodes within r = min(gamma sqrt(log n / n), M) and Rewire them. Costs
 // are asymmetric: ChooseParent prices neighbour -> q_new, Rewire prices q_new -> neighbour. An
 // infeasible leg (+inf) is never connected.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -52,8 +53,13 @@ class LegCost {
   virtual ~LegCost() = default;
   /// Cost of the leg a -> b departing at clock t; +inf when the leg cannot be sailed.
   virtual double leg(Vec2 a, Vec2 b, double t) const = 0;
-  /// Never more than leg(a, b, t) for any t: lets ChooseParent and Rewire skip hopeless legs.
-  virtual double lowerBound(Vec2 a, Vec2 b) const = 0;
+  /// k such that leg(a, b, t) >= k |b - a| for every leg inside the box [lo, hi] and any t: lets
+  /// ChooseParent and Rewire skip hopeless legs without pricing them.
+  virtual double perMetreBound(Vec2 lo, Vec2 hi) const = 0;
+  double lowerBound(Vec2 a, Vec2 b) const {
+    return std::sqrt((b - a).squaredNorm()) *
+           perMetreBound({std::min(a.x, b.x), std::min(a.y, b.y)}, {std::max(a.x, b.x), std::max(a.y, b.y)});
+  }
   /// True when the cost is seconds (the tree's costs then advance the clock).
   virtual bool measuresTime() const = 0;
 };
@@ -62,27 +68,44 @@ class LegCost {
 class DistanceCost final : public LegCost {
  public:
   double leg(Vec2 a, Vec2 b, double) const override { return distance(a, b); }
-  double lowerBound(Vec2 a, Vec2 b) const override { return distance(a, b); }
+  double perMetreBound(Vec2, Vec2) const override { return 1.0; }
   bool measuresTime() const override { return false; }
 };
 
+/// Upper bounds of the current speed per square cell of the map, from the strongest current
+/// sampled every `spacing` m on the cell's outline and inside it, padded by 15%. Not a proof (a
+/// peak between samples could exceed it; the padding covers scene 1's sharpest eddy rim several
+/// times over): a low bound can only make ChooseParent or Rewire skip a leg that would have
+/// helped, never connect a wrong one. A time-varying field adds every eddy at its strongest.
+class CurrentSpeedGrid {
+ public:
+  CurrentSpeedGrid(const Scenario& scenario, double t0, double cell = 20.0, double spacing = 5.0);
+  /// Bound over every cell the box [lo, hi] touches (clamped to the map).
+  double maxOver(Vec2 lo, Vec2 hi) const;
+  double overall() const { return overall_; }
+
+ private:
+  Vec2 origin_;
+  double cell_;
+  int nx_, ny_;
+  std::vector<double> bound_;  // nx_ * ny_, row-major in y
+  double overall_{0};
+};
+
 /// Eq. 6 sailing time of the leg (cost/sailing_time.hpp), integrated with sub-legs of at most
-/// `sublength` m; lower bound |b - a| / (V + an upper bound of the current speed).
+/// `sublength` m; per metre at least 1 / (V + the current-speed bound over the box).
 class SailingTimeCost final : public LegCost {
  public:
-  SailingTimeCost(const Scenario& scenario, double sublength);
+  SailingTimeCost(const Scenario& scenario, double sublength, double t0 = 0.0);
   double leg(Vec2 a, Vec2 b, double t) const override;
-  double lowerBound(Vec2 a, Vec2 b) const override { return std::sqrt((b - a).squaredNorm()) * inv_top_speed_; }
+  double perMetreBound(Vec2 lo, Vec2 hi) const override { return 1.0 / (speed_ + grid_.maxOver(lo, hi)); }
   bool measuresTime() const override { return true; }
 
  private:
   const CurrentField& field_;
-  double speed_, sublength_, inv_top_speed_;
+  double speed_, sublength_;
+  CurrentSpeedGrid grid_;
 };
-
-/// Upper bound of the current speed over the scenario's bounds: exact for eddy fields (the sum
-/// of the eddies' peak speeds plus the uniform part), a padded grid estimate otherwise.
-double currentSpeedBound(const Scenario& scenario, double t0);
 
 /// Goal with probability goal_bias, otherwise uniform over the bounds (rrt, rrtstar).
 class UniformGoalSampler final : public Sampler {
@@ -106,7 +129,9 @@ struct SamplingParts {
 };
 
 /// Improves a finished path in place (coc-rrtstar's polish); may append figures to `extra`.
+/// `out_of_time` turns true when the request's CPU-time limit is spent: stop early then.
 using PathPostProcess = std::function<void(std::vector<Vec2>& path, const PlanRequest& request,
+                                           const std::function<bool()>& out_of_time,
                                            std::vector<std::pair<std::string, double>>& extra)>;
 
 struct SamplingPlannerSpec {

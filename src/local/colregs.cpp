@@ -132,8 +132,42 @@ const LatchedEncounter* EncounterLatch::find(const std::string& ship) const {
   return it == latched_.end() ? nullptr : &it->second;
 }
 
+LatchedEncounter* EncounterLatch::find(const std::string& ship) {
+  auto it = latched_.find(ship);
+  return it == latched_.end() ? nullptr : &it->second;
+}
+
+namespace {
+
+/// The type the planner would latch for a recorded encounter, where, and until when.
+struct LatchWindow {
+  EncounterType type{EncounterType::None};
+  std::size_t latch{0}, end{0};
+};
+
+LatchWindow latchWindow(const std::vector<EncounterSample>& s, const ColregsThresholds& th) {
+  LatchWindow w;
+  w.end = s.empty() ? 0 : s.size() - 1;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const EncounterAssessment a = classifyEncounter(s[i].own_position, s[i].own_heading, ownVelocity(s, i),
+                                                    s[i].other_position, s[i].other_velocity, th);
+    if (w.type == EncounterType::None && a.type != EncounterType::None) w.type = a.type, w.latch = i;
+    if (w.type != EncounterType::None && i > w.latch && encounterOver(a.geometry, th)) {
+      w.end = i;
+      break;
+    }
+  }
+  return w;
+}
+
+bool inAny(const std::vector<std::pair<double, double>>& intervals, double t) {
+  return std::any_of(intervals.begin(), intervals.end(), [t](const auto& iv) { return t >= iv.first && t <= iv.second; });
+}
+
+}  // namespace
+
 ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double own_radius, double other_radius,
-                                 const ColregsThresholds& th) {
+                                 const ColregsThresholds& th, const std::vector<std::pair<double, double>>& excused) {
   ComplianceVerdict v;
   v.type = encounterTypeName(EncounterType::None);
   if (s.size() < 2) {
@@ -153,17 +187,9 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
   v.side = sideName(bearing_cpa);
 
   // Latch as the planner does: the type at the first risk of collision, until the encounter is over.
-  std::size_t i_latch = s.size(), i_end = s.size() - 1;
-  EncounterType type = EncounterType::None;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const EncounterAssessment a = classifyEncounter(s[i].own_position, s[i].own_heading, ownVelocity(s, i),
-                                                    s[i].other_position, s[i].other_velocity, th);
-    if (type == EncounterType::None && a.type != EncounterType::None) type = a.type, i_latch = i;
-    if (type != EncounterType::None && i > i_latch && encounterOver(a.geometry, th)) {
-      i_end = i;
-      break;
-    }
-  }
+  const LatchWindow w = latchWindow(s, th);
+  const EncounterType type = w.type;
+  const std::size_t i_latch = w.latch, i_end = w.end;
   v.type = encounterTypeName(type);
   if (type == EncounterType::None) {
     v.reason = "no risk of collision";
@@ -185,7 +211,9 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
       if (max_starboard < th.min_apparent_turn)
         addReason(v, fmt::format("no apparent starboard turn (largest {:.1f} deg)", max_starboard * kRad2Deg));
       if (max_port > th.min_apparent_turn) addReason(v, fmt::format("turned to port by {:.1f} deg", max_port * kRad2Deg));
-      if (type == EncounterType::HeadOn && bearing_cpa <= 0.0) addReason(v, "did not pass port to port");
+      // Port to port: at the CPA it lies on the port side of our course line as latched.
+      if (type == EncounterType::HeadOn && rel_cpa.dot(Vec2::polar(1.0, held_heading).perp()) <= 0.0)
+        addReason(v, "did not pass port to port");
       if (type == EncounterType::CrossingGiveWay) {
         // Crossing its track line (its lateral side of us changes sign) while ahead of its bow.
         for (std::size_t i = i_latch; i < i_last; ++i) {
@@ -216,10 +244,17 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
           break;
         }
       }
-      double worst_course = 0.0, worst_speed = 0.0;
+      // Course and speed to keep: as latched, and afresh after each excused interval.
+      double worst_course = 0.0, worst_speed = 0.0, ref_heading = held_heading, ref_u = held_u;
+      bool was_excused = false;
       for (std::size_t i = i_latch; i < i_act && i <= i_last; ++i) {
-        worst_course = std::max(worst_course, std::abs(angleDiff(s[i].own_heading, held_heading)));
-        worst_speed = std::max(worst_speed, std::abs(s[i].own_u - held_u));
+        if (inAny(excused, s[i].t)) {
+          was_excused = true;
+          continue;
+        }
+        if (was_excused) ref_heading = s[i].own_heading, ref_u = s[i].own_u, was_excused = false;
+        worst_course = std::max(worst_course, std::abs(angleDiff(s[i].own_heading, ref_heading)));
+        worst_speed = std::max(worst_speed, std::abs(s[i].own_u - ref_u));
       }
       if (worst_course > th.course_tolerance)
         addReason(v, fmt::format("did not keep course before Rule 17(b) (off by {:.1f} deg)", worst_course * kRad2Deg));
@@ -242,6 +277,27 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
     case EncounterType::None: break;
   }
   return v;
+}
+
+std::vector<ComplianceVerdict> judgeEncounters(const std::vector<std::vector<EncounterSample>>& per_ship,
+                                               double own_radius, const std::vector<double>& radii,
+                                               const ColregsThresholds& th) {
+  // Each ship's duty to act (give way, head-on, overtaking) from latching until it is over.
+  std::vector<std::pair<double, double>> duty(per_ship.size(), {1.0, 0.0});  // empty interval
+  for (std::size_t i = 0; i < per_ship.size(); ++i) {
+    const LatchWindow w = latchWindow(per_ship[i], th);
+    if (w.type == EncounterType::HeadOn || w.type == EncounterType::CrossingGiveWay ||
+        w.type == EncounterType::Overtaking)
+      duty[i] = {per_ship[i][w.latch].t, per_ship[i][w.end].t};
+  }
+  std::vector<ComplianceVerdict> out;
+  for (std::size_t i = 0; i < per_ship.size(); ++i) {
+    std::vector<std::pair<double, double>> excused;
+    for (std::size_t j = 0; j < per_ship.size(); ++j)
+      if (j != i && duty[j].first <= duty[j].second) excused.push_back(duty[j]);
+    out.push_back(judgeEncounter(per_ship[i], own_radius, i < radii.size() ? radii[i] : 0.0, th, excused));
+  }
+  return out;
 }
 
 }  // namespace usvplan

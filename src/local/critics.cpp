@@ -48,14 +48,13 @@ double DistCritic::score(const Candidate& c) const { return std::clamp(c.clearan
 void DStarCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints&) {
   const std::size_t n = ctx.ships.size();
   psi_.assign(n, 0.0);
-  // Obstacles "in play" (eq. 19's n): ships that some surviving sample passes within 2 cap of
-  // (psi >= 1/2, so farther ones cannot reach below the cap). Islands have V = 0: they add
-  // nothing to the sum and always have psi = 1.
+  // Obstacles "in play" (eq. 19's n): ships that some surviving sample passes within the cap.
+  // Islands have V = 0: they add nothing to the sum and always have psi = 1.
   std::vector<char> in_play(n, 0);
   double sum_v = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     for (const Candidate& c : candidates)
-      if (!c.vetoed && i < c.ship_clearance.size() && c.ship_clearance[i] < 2.0 * cap_) in_play[i] = 1;
+      if (!c.vetoed && i < c.ship_clearance.size() && c.ship_clearance[i] < cap_) in_play[i] = 1;
     if (in_play[i]) sum_v += ctx.ships[i].velocity.norm();
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -66,9 +65,10 @@ void DStarCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>&
 }
 
 double DStarCritic::score(const Candidate& c) const {
+  // Eq. 18: psi_i times the (capped) dist of obstacle i; the nearest in that measure counts.
   double e = std::min(cap_, c.island_clearance);  // islands: psi = 1
   for (std::size_t i = 0; i < psi_.size() && i < c.ship_clearance.size(); ++i)
-    if (psi_[i] > 0.0) e = std::min(e, psi_[i] * c.ship_clearance[i]);
+    if (psi_[i] > 0.0) e = std::min(e, psi_[i] * std::min(cap_, c.ship_clearance[i]));
   return std::max(0.0, e);
 }
 
@@ -119,12 +119,14 @@ struct Pass {
 
 Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_min, double tcpa_max) {
   Pass p;
+  double best2 = std::numeric_limits<double>::infinity();
+  std::size_t best_k = 0;
+  Vec2 best_rel;
   for (std::size_t k = 0; k < c.states.size(); ++k) {
     const Vec2 rel = ship.position + ship.velocity * (c.rollout_dt * static_cast<double>(k)) - c.states[k].position;
-    const double d = rel.norm();
-    if (d < p.distance) p = {d, angleDiff(rel.angle(), c.states[k].heading)};
+    if (rel.squaredNorm() < best2) best2 = rel.squaredNorm(), best_k = k, best_rel = rel;
   }
-  p.distance = std::min(p.distance, exact_min);  // exact between samples
+  p = {std::min(std::sqrt(best2), exact_min), angleDiff(best_rel.angle(), c.states[best_k].heading)};
   const Vec2 rel = ship.position + ship.velocity * c.horizon() - c.end().position;
   const Vec2 w = ship.velocity - c.end_ground_velocity;
   const ClosestApproach cpa = closestApproach(rel, w);
@@ -167,13 +169,16 @@ bool crossesAhead(const Candidate& c, const ObservedShip& ship, double tcpa_max)
 struct Duty {
   std::size_t ship;
   const LatchedEncounter* e;
+  double pass{0};            ///< m, distance to pass clear at: dcpa_safe; min_passing_distance under Rule 17(b)
   bool port_to_port{false};  ///< head-on: the ship must pass on our port side
   bool pass_astern{false};   ///< crossing give-way: never cross ahead of its bow
 };
 
-/// Does a straight course at ground velocity v (bow at `heading`) pass clear of the duty's ship?
-bool straightClear(const LocalContext& ctx, const Duty& duty, Vec2 v, double heading, double pass,
+/// Does a straight course at ground velocity v (bow at `heading`) pass the duty's ship at no
+/// less than `factor` x duty.pass?
+bool straightClear(const LocalContext& ctx, const Duty& duty, Vec2 v, double heading, double factor,
                    const ColregsThresholds& th) {
+  const double pass = factor * duty.pass;
   const ObservedShip& ship = ctx.ships[duty.ship];
   const Vec2 rel = ship.position - ctx.own.position, w = ship.velocity - v;
   const ClosestApproach cpa = closestApproach(rel, w);
@@ -190,24 +195,24 @@ struct AvoidanceCourse {
 };
 
 /// The avoidance course: the smallest alteration whose straight course passes clear of every
-/// ship with a duty to act, at kAvoidanceMargin x dcpa_safe. To starboard it is searched from
+/// ship with a duty to act, at kAvoidanceMargin x its passing distance. To starboard it is searched from
 /// `held` (the latched heading) at least min_alteration away (Rule 8(b)) and no less than the
 /// alteration already made; on either side (overtaking) from the present heading. If none
 /// within 150 deg passes clear, the largest alteration searched.
 AvoidanceCourse avoidanceCourse(const LocalContext& ctx, const std::vector<Duty>& duties, bool starboard_only,
-                                double held, const ColregsThresholds& th) {
+                                double held, double present_factor, const ColregsThresholds& th) {
   const VesselSpec& spec = ctx.scenario->vessel;
   const Vec2 current = ctx.scenario->current->at(ctx.own.position, ctx.t);
   const double u = std::max(ctx.own.u, 0.3 * spec.speed);
-  const double pass = kAvoidanceMargin * th.dcpa_safe;
-  auto clearAt = [&](double heading) {
+  const double factor = kAvoidanceMargin;
+  auto clearAt = [&](double heading, double at) {
     const Vec2 v = Vec2::polar(u, heading) + current;
     return std::all_of(duties.begin(), duties.end(),
-                       [&](const Duty& d) { return straightClear(ctx, d, v, heading, pass, th); });
+                       [&](const Duty& d) { return straightClear(ctx, d, v, heading, at, th); });
   };
   auto cog = [&](double heading) { return (Vec2::polar(u, heading) + current).angle(); };
   AvoidanceCourse out;
-  if (clearAt(ctx.own.heading)) {
+  if (clearAt(ctx.own.heading, present_factor)) {
     out.present_ok = true;
     out.course = cog(ctx.own.heading);
     return out;
@@ -216,13 +221,13 @@ AvoidanceCourse avoidanceCourse(const LocalContext& ctx, const std::vector<Duty>
   if (starboard_only) {
     const double start = std::max(th.min_alteration, -angleDiff(ctx.own.heading, held));
     for (double delta = start; delta <= max_alteration; delta += kAlterationStep)
-      if (clearAt(held - delta)) return {false, cog(held - delta)};
+      if (clearAt(held - delta, factor)) return {false, cog(held - delta)};
     out.course = cog(held - std::max(start, max_alteration));
     return out;
   }
   for (double delta = th.min_alteration; delta <= max_alteration; delta += kAlterationStep)
     for (const double side : {-1.0, 1.0})  // starboard first on a tie
-      if (clearAt(ctx.own.heading + side * delta)) return {false, cog(ctx.own.heading + side * delta)};
+      if (clearAt(ctx.own.heading + side * delta, factor)) return {false, cog(ctx.own.heading + side * delta)};
   out.course = cog(ctx.own.heading - max_alteration);
   return out;
 }
@@ -243,7 +248,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const ObservedShip& s = ctx.ships[i];
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
                                               s.position, s.velocity, spec.radius + s.radius);
-    Duty duty{i, &e};
+    Duty duty{i, &e, th.dcpa_safe};
     switch (e.type) {
       case EncounterType::None: continue;
       case EncounterType::HeadOn:
@@ -265,6 +270,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
           continue;
         }
         if (e.type == EncounterType::CrossingStandOn) starboard_only = true;  // Rule 17(c)
+        duty.pass = th.min_passing_distance;  // Rule 17(b): avoid the collision, well clear
         addNote(note_, "stand-on " + s.name + " acting (Rule 17(b))");
         break;
     }
@@ -272,16 +278,19 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   }
 
   // Applies one constraint to the survivors, unless it would leave none (Rule 2(b)).
+  std::vector<char> ok(candidates.size());
   auto apply = [&](const std::string& what, const std::string& ship, auto&& allowed) {
     std::size_t pass = 0;
-    for (std::size_t j = 0; j < candidates.size(); ++j)
-      if (!candidates[j].vetoed && keep_[j] && allowed(candidates[j])) ++pass;
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      ok[j] = !candidates[j].vetoed && keep_[j] && allowed(candidates[j]);
+      pass += ok[j] ? 1 : 0;
+    }
     if (pass == 0) {
       addNote(note_, "relaxed " + what + " for " + ship + " (Rule 2(b))");
       return;
     }
     for (std::size_t j = 0; j < candidates.size(); ++j)
-      if (keep_[j] && !allowed(candidates[j])) keep_[j] = 0;
+      if (!ok[j]) keep_[j] = 0;
   };
 
   const double tol = th.turn_tolerance;
@@ -289,7 +298,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const ObservedShip& ship = ctx.ships[duty.ship];
     const LatchedEncounter& e = *duty.e;
     const double radii = spec.radius + ship.radius;
-    const double pass = std::min(th.dcpa_safe, e.last.range);  // cannot ask for more than the range now
+    const double pass = std::min(duty.pass, e.last.range);  // cannot ask for more than the range now
     auto clear = [&](const Candidate& c) {
       const Pass p = predictedPass(c, ship, c.ship_clearance[duty.ship] + radii, th.tcpa_max);
       return p.distance >= pass && (!duty.port_to_port || p.bearing > 0.0);
@@ -324,16 +333,28 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const LatchedEncounter* first = acting.front().e;  // the earliest latched sets the held heading
     for (const Duty& d : acting)
       if (d.e->t_latched < first->t_latched) first = d.e;
-    const AvoidanceCourse a = avoidanceCourse(ctx, acting, starboard_only, first->held_heading, th);
-    if (!a.present_ok) {
+    // Hysteresis: once steering for an avoidance course, keep it until the present course
+    // clears by the margin; start only when it does not clear dcpa_safe itself.
+    const double present_factor = hinting_ ? kAvoidanceMargin : 1.0;
+    const AvoidanceCourse a = avoidanceCourse(ctx, acting, starboard_only, first->held_heading, present_factor, th);
+    hinting_ = !a.present_ok;
+    if (hinting_) {
       hints.has_course = true;
       hints.course = a.course;
     }
+    for (const Duty& d : standing) latch_.find(ctx.ships[d.ship].name)->suspended = true;
     return;
   }
+  hinting_ = false;
   if (standing.empty()) return;
-  // Rule 17(a)(i): keep course and speed; only the sample nearest to that survives.
-  const LatchedEncounter& e = *standing.front().e;
+  // Rule 17(a)(i): keep course and speed; only the sample nearest to that survives. After a
+  // duty to another ship suspended it, the course and speed to keep are the present ones.
+  LatchedEncounter& e = *latch_.find(ctx.ships[standing.front().ship].name);
+  if (e.suspended) {
+    e.held_heading = ctx.own.heading;
+    e.held_speed = ctx.own.u;
+    e.suspended = false;
+  }
   const double r_hold = std::clamp(angleDiff(e.held_heading, ctx.own.heading) / kCourseHoldTime,
                                    -spec.max_yaw_rate, spec.max_yaw_rate);
   const double dt = ctx.dt > 0.0 ? ctx.dt : 0.1;

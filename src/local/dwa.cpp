@@ -11,10 +11,21 @@ namespace usvplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Rollout steps per chord when measuring island clearance (see measureIslands).
+constexpr std::size_t kIslandChordSteps = 3;
 
 /// n values spread over [lo, hi], both ends included; one value = the middle.
 double gridValue(double lo, double hi, int i, int n) {
   return n <= 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1);
+}
+
+/// Squared distance from the origin to the segment [p, q] (no hypot: this is the hot loop).
+double originSegmentDistanceSquared(Vec2 p, Vec2 q) {
+  const Vec2 d = q - p;
+  const double l2 = d.squaredNorm();
+  double t = l2 > 0.0 ? -p.dot(d) / l2 : 0.0;
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return (p + d * t).squaredNorm();
 }
 
 int sampleCount(double v) { return std::max(1, static_cast<int>(std::lround(v))); }
@@ -120,18 +131,20 @@ void TrajectoryGenerator::rollout(const LocalContext& ctx, const VesselModel& mo
   const std::size_t n = ctx.ships.size();
   c.ship_clearance.assign(n, kInf);
   c.end_ship_clearance.assign(n, kInf);
+  c.contact_time = kInf;
   for (std::size_t i = 0; i < n; ++i) {
     const ObservedShip& ship = ctx.ships[i];
-    const double radii = own_radius + ship.radius;
+    const double radii = own_radius + ship.radius, radii2 = radii * radii;
     Vec2 prev = c.states[0].position - ship.position;
-    double best = prev.norm();
+    double best2 = prev.squaredNorm();
     for (int k = 1; k <= steps; ++k) {
       const Vec2 rel = c.states[static_cast<std::size_t>(k)].position - (ship.position + ship.velocity * (k * dt));
-      best = std::min(best, pointSegmentDistance({}, prev, rel));
+      best2 = std::min(best2, originSegmentDistanceSquared(prev, rel));
+      if (best2 <= radii2) c.contact_time = std::min(c.contact_time, k * dt);
       prev = rel;
     }
-    c.ship_clearance[i] = best - radii;
-    c.end_ship_clearance[i] = prev.norm() - radii;
+    c.ship_clearance[i] = std::sqrt(best2) - radii;
+    c.end_ship_clearance[i] = std::sqrt(prev.squaredNorm()) - radii;
   }
 }
 
@@ -156,22 +169,85 @@ void TrajectoryGenerator::measureIslands(const LocalContext& ctx, std::vector<Ca
     island_ids_ = std::move(ids);
     island_source_ = source;
   }
-  // The critics only need the clearance exactly below the cap; a segment whose lower bound
-  // (last exact clearance minus the distance sailed since) cannot beat the running minimum
-  // is skipped.
+  // The rollout is measured by chords of kIslandChordSteps steps: every point of the polyline
+  // lies within `dev` (its largest distance from the chord) of the chord, so chord clearance
+  // minus dev is a lower bound, tight to a few decimetres. Where that bound reaches 0 the steps
+  // are measured one by one (contact is exact). A chord whose bound from the last exact
+  // clearance (minus the distance sailed since) cannot beat the running minimum, or the cap,
+  // is skipped: the critics need the clearance only below the cap.
   const double cap = params_.dwa_dist_cap;
   for (Candidate& c : out) {
     double best = kInf, bound = -kInf;
-    for (std::size_t k = 1; k < c.states.size() && best > 0.0; ++k) {
-      const Vec2 a = c.states[k - 1].position, b = c.states[k].position;
-      bound -= distance(a, b);
+    const std::size_t last = c.states.size() - 1;
+    for (std::size_t k0 = 0; k0 < last && best > 0.0; k0 += kIslandChordSteps) {
+      const std::size_t k1 = std::min(last, k0 + kIslandChordSteps);
+      const Vec2 a = c.states[k0].position, b = c.states[k1].position;
+      double sailed = 0.0, dev2 = 0.0;
+      for (std::size_t k = k0 + 1; k <= k1; ++k) {
+        sailed += std::sqrt((c.states[k].position - c.states[k - 1].position).squaredNorm());
+        if (k < k1) dev2 = std::max(dev2, originSegmentDistanceSquared(a - c.states[k].position, b - c.states[k].position));
+      }
+      bound -= sailed;
       if (bound >= std::min(best, cap)) continue;
-      const double d = near_islands_.segmentClearance(a, b);
+      double d = near_islands_.segmentClearance(a, b) - std::sqrt(dev2);
+      if (d <= 0.0) {  // possible contact: step by step, exactly
+        d = kInf;
+        for (std::size_t k = k0 + 1; k <= k1 && d > 0.0; ++k) {
+          d = std::min(d, near_islands_.segmentClearance(c.states[k - 1].position, c.states[k].position));
+          if (d <= 0.0) c.contact_time = std::min(c.contact_time, c.rollout_dt * static_cast<double>(k));
+        }
+      }
       best = std::min(best, d);
       bound = d;
     }
     c.island_clearance = best;
     c.end_island_clearance = best <= 0.0 ? 0.0 : near_islands_.clearance(c.end().position);
+  }
+}
+
+void TrajectoryGenerator::refineContactTimes(const LocalContext& ctx, std::vector<Candidate>& cands) const {
+  const double own_radius = ctx.scenario->vessel.radius;
+  for (Candidate& c : cands) {
+    if (!std::isfinite(c.contact_time)) continue;
+    double first = kInf;
+    if (c.island_clearance <= 0.0 && island_source_ != nullptr) {
+      for (std::size_t k = 1; k < c.states.size(); ++k) {
+        const Vec2 a = c.states[k - 1].position, b = c.states[k].position;
+        if (near_islands_.segmentClearance(a, b) > 0.0) continue;
+        double lo = 0.0, hi = 1.0;
+        for (int it = 0; it < 20; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (near_islands_.segmentClearance(a, a + (b - a) * mid) > 0.0 ? lo : hi) = mid;
+        }
+        first = (static_cast<double>(k - 1) + hi) * c.rollout_dt;
+        break;
+      }
+    }
+    for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
+      const ObservedShip& ship = ctx.ships[i];
+      const double radii = own_radius + ship.radius;
+      for (std::size_t k = 1; k < c.states.size(); ++k) {
+        const double t0 = c.rollout_dt * static_cast<double>(k - 1), t1 = c.rollout_dt * static_cast<double>(k);
+        if (t0 >= first) break;
+        const Vec2 p = c.states[k - 1].position - (ship.position + ship.velocity * t0);
+        const Vec2 q = c.states[k].position - (ship.position + ship.velocity * t1);
+        // |p + (q - p) f| = radii, smallest f in [0, 1].
+        const Vec2 d = q - p;
+        const double a = d.squaredNorm(), b = 2.0 * p.dot(d), cc = p.squaredNorm() - radii * radii;
+        if (cc <= 0.0) {
+          first = std::min(first, t0);
+          break;
+        }
+        const double disc = b * b - 4.0 * a * cc;
+        if (a == 0.0 || disc < 0.0) continue;
+        const double f = (-b - std::sqrt(disc)) / (2.0 * a);
+        if (f >= 0.0 && f <= 1.0) {
+          first = std::min(first, t0 + f * (t1 - t0));
+          break;
+        }
+      }
+    }
+    if (std::isfinite(first)) c.contact_time = first;
   }
 }
 
@@ -252,7 +328,10 @@ LocalDecision DwaPlanner::decide(const LocalContext& ctx) {
     d.command = c.cmd;
     d.note = fmt::format("dead end ({} vetoed): slowing, yaw samples widened", vetoes);
   } else {
+    // Free water: the sample that stays clear longest, then the one with most clearance.
+    generator_.refineContactTimes(ctx, candidates_);
     auto it = std::max_element(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+      if (a.contact_time != b.contact_time) return a.contact_time < b.contact_time;
       return a.clearance() < b.clearance();
     });
     d.command = it->cmd;

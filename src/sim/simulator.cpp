@@ -32,7 +32,10 @@ class LineOfSight {
     std::size_t best_leg = leg_;
     for (std::size_t j = leg_; j <= std::min(leg_ + kSearchLegs, last_leg); ++j) {
       const double d = pointSegmentDistance(p, path_[j], path_[j + 1]);
-      if (d < best) { best = d; best_leg = j; }
+      if (d < best) {
+        best = d;
+        best_leg = j;
+      }
     }
     leg_ = best_leg;
   }
@@ -104,7 +107,10 @@ SimResult simulate(const SimRequest& request) {
   if (request.scenario == nullptr) throw InputError("", "scenario", "simulate() needs a scenario");
   const Scenario& sc = *request.scenario;
   const PlannerParams& P = sc.params;
-  if (!(P.control_rate > 0.0)) throw InputError(sc.file.string(), "planner.control_rate", "must be > 0");
+  if (!(P.control_rate > 0.0 && std::isfinite(P.control_rate)))
+    throw InputError(sc.file.string(), "planner.control_rate", "must be a finite number > 0");
+  if (!(P.sim_time_limit >= 0.0 && std::isfinite(P.sim_time_limit)))
+    throw InputError(sc.file.string(), "planner.sim_time_limit", "must be a finite number >= 0");
 
   auto global = makeGlobalPlanner(request.global_planner, P);
   auto local = makeLocalPlanner(request.local_planner, P);
@@ -187,8 +193,9 @@ SimResult simulate(const SimRequest& request) {
         ++res.replans;
         los = LineOfSight(trackedPath(std::move(plan.path), sc.goal.position), P.lookahead);
         los.update(own.position);
-        res.events.push_back({t, fmt::format("replanned ({}): {:.1f} m, {:.2f} s to go", periodic ? "live current" : "track ahead blocked",
-                                             plan.path_length, plan.sailing_time)});
+        res.events.push_back(
+            {t, fmt::format("replanned ({}): {:.1f} m, {:.2f} s to go",
+                            periodic ? "live current" : "track ahead blocked", plan.path_length, plan.sailing_time)});
       } else {
         ++res.failed_replans;  // keep the old path
         res.events.push_back({t, fmt::format("replan ({}) failed, keeping the old path: {}",
@@ -248,7 +255,8 @@ SimResult simulate(const SimRequest& request) {
 
     // --- the goal: first entry into the tolerance disc during the step ---
     const double step_len = distance(own.position, next.position);
-    const auto arrival = discContact(own.position, next.position, sc.goal.position, sc.goal.position, sc.goal.tolerance);
+    const auto arrival =
+        discContact(own.position, next.position, sc.goal.position, sc.goal.position, sc.goal.tolerance);
     if (arrival) {
       res.path_length += step_len * arrival->enter;
       res.sailing_time = t + arrival->enter * dt;
@@ -269,10 +277,9 @@ SimResult simulate(const SimRequest& request) {
   res.closest_ship_distance = encounters.closestGaps();
   res.compute_time = res.global_compute_time + res.local_compute_time;
   if (res.reached_goal) res.events.push_back({res.sailing_time, "goal reached"});
-  res.message = res.reached_goal
-                    ? fmt::format("goal reached at t = {:.2f} s", res.sailing_time)
-                    : fmt::format("time limit {:.0f} s reached {:.1f} m from the goal", P.sim_time_limit,
-                                  distance(own.position, sc.goal.position));
+  res.message = res.reached_goal ? fmt::format("goal reached at t = {:.2f} s", res.sailing_time)
+                                 : fmt::format("time limit {:.0f} s reached {:.1f} m from the goal", P.sim_time_limit,
+                                               distance(own.position, sc.goal.position));
   return res;
 }
 

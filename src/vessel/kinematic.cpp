@@ -105,6 +105,8 @@ class KinematicModel final : public VesselModel {
 
 }  // namespace
 
-std::unique_ptr<VesselModel> makeKinematicModel(const VesselSpec& spec) { return std::make_unique<KinematicModel>(spec); }
+std::unique_ptr<VesselModel> makeKinematicModel(const VesselSpec& spec) {
+  return std::make_unique<KinematicModel>(spec);
+}
 
 }  // namespace usvplan

@@ -94,8 +94,11 @@ ThreeDofParams threeDofPreset(const std::string& name) {
 }
 
 ThreeDofModel::ThreeDofModel(ThreeDofParams params, const VesselSpec& spec)
-    : p_(std::move(params)), spec_(spec),
-      m11_(p_.mass + p_.added_surge), m22_(p_.mass + p_.added_sway), m33_(p_.inertia + p_.added_yaw) {
+    : p_(std::move(params)),
+      spec_(spec),
+      m11_(p_.mass + p_.added_surge),
+      m22_(p_.mass + p_.added_sway),
+      m33_(p_.inertia + p_.added_yaw) {
   if (!(m11_ > 0 && m22_ > 0 && m33_ > 0 && p_.internal_dt > 0 && p_.rudder_arm > 0 && p_.fx_max > 0))
     throw InputError("", "vessel.model", "3-DOF parameters must give positive inertia, step, rudder arm and thrust");
 }
@@ -223,7 +226,10 @@ SteadyTurn ThreeDofModel::steadyTurn(double u_cmd, double r_cmd) const {
       const double n = p_.damp_r * st.r + p_.damp_rrr * st.r * st.r * st.r + (m22_ - m11_) * u * v;
       fy = std::clamp(-n / p_.rudder_arm, -p_.fy_max, p_.fy_max);
       const double vn = invertDamping(p_.damp_v, p_.damp_vv, fy - m11_ * u * st.r);
-      if (std::abs(vn - v) < 1e-13) { v = vn; break; }
+      if (std::abs(vn - v) < 1e-13) {
+        v = vn;
+        break;
+      }
       v = vn;
     }
     return p_.damp_u * u + p_.damp_uu * std::abs(u) * u - m22_ * v * st.r;  // thrust needed
@@ -303,8 +309,9 @@ std::vector<ManoeuvreTrial> ThreeDofModel::manoeuvreTrials(double speed) const {
   {  // top speed: full ahead from rest for 120 s (surge time constant ~1.3 s)
     VesselState s;
     for (int i = 0; i < 12000; ++i) s = stepForces(s, {p_.fx_max, 0, 0}, {}, p_.internal_dt);
-    out.push_back({"top speed", s.u, topSpeed(), "m/s",
-                   fmt::format("full ahead (Fx = {:.0f} N) for 120 s; closed form X_u u + X_|u|u u^2 = Fx", p_.fx_max)});
+    out.push_back(
+        {"top speed", s.u, topSpeed(), "m/s",
+         fmt::format("full ahead (Fx = {:.0f} N) for 120 s; closed form X_u u + X_|u|u u^2 = Fx", p_.fx_max)});
   }
   {  // largest steady yaw rate: full rudder from rest for 120 s
     VesselState s;
@@ -326,13 +333,14 @@ std::vector<ManoeuvreTrial> ThreeDofModel::manoeuvreTrials(double speed) const {
     VesselState s;
     s.u = u0;
     const auto u_level = [](const VesselState& x) { return x.u; };
-    const OpenLoopEnd stop = runOpenLoop(*this, s, {p_.fx_min, 0, 0}, 600.0,
-                                         [](const VesselState& x) { return x.u <= 0.0; }, u_level);
+    const OpenLoopEnd stop = runOpenLoop(
+        *this, s, {p_.fx_min, 0, 0}, 600.0, [](const VesselState& x) { return x.u <= 0.0; }, u_level);
     out.push_back({"crash-stop distance", stop.distance, crashStopDistance(u0), "m",
                    fmt::format("full astern (Fx = {:.0f} N) from {:.3g} m/s to rest; closed form m11 * integral of "
                                "u du / (X_|u|u u^2 + X_u u + |Fx|)",
                                p_.fx_min, u0)});
-    out.push_back({"crash-stop time", stop.t, crashStopTime(u0), "s", "the same run; closed form m11 * integral of du / (...)"});
+    out.push_back(
+        {"crash-stop time", stop.t, crashStopTime(u0), "s", "the same run; closed form m11 * integral of du / (...)"});
 
     const double u_end = 0.1;
     if (u0 > u_end) {

@@ -21,7 +21,7 @@ struct PlannerParams {
   double constraint_samples{8};    ///< e: OCConstraints' random probes per new node
   double goal_bias{0.1};           ///< Algorithm 2: probability of returning the goal
   double uniform_ratio{0.5};       ///< share of uniform samples mixed into SOCMFSample (docs/coc-rrtstar.md)
-  double rrt_iterations{3000};     ///< default iteration budget of rrt / rrtstar / coc-rrtstar
+  double rrt_iterations{5000};     ///< default iteration budget of rrt / rrtstar / coc-rrtstar (docs/coc-rrtstar.md)
   double rrtstar_gamma{0};         ///< RRT* neighbour-radius constant; 0 = from the map's free area
   double tree_sublength{10};       ///< m, sub-leg length of coc-rrtstar's in-tree sailing times (eq. 6)
   double polish_rounds{1};         ///< coc-rrtstar: rounds per scale of moving path vertices downhill in sailing time

@@ -29,6 +29,12 @@ class GridFrame {
   Vec2 toGrid(Vec2 p) const;
   /// Angle (rad) from the scenario's x axis to the grid's x axis at p; 0 for the identity.
   double angle(Vec2 p) const;
+  struct Mapped {
+    Vec2 grid;
+    double angle;
+  };
+  /// toGrid and angle in one table lookup.
+  Mapped map(Vec2 p) const;
 
  private:
   struct Cell {
@@ -83,6 +89,9 @@ class GridCurrentField final : public CurrentField {
   Sample sample(Vec2 p, double t) const;
   CurrentGrid grid_;
   GridFrame frame_;
+  // Node spacing of each axis when it is regular (to 1e-9 of a step), else 0: a regular axis
+  // finds its cell by division instead of a binary search.
+  double dx_{0}, dy_{0}, dt_{0};
 };
 
 }  // namespace usvplan

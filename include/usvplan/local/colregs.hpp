@@ -102,6 +102,9 @@ struct LatchedEncounter {
   double held_heading{0};  ///< own heading when latched (stand-on keeps it)
   double held_speed{0};    ///< own surge speed when latched (stand-on keeps it)
   bool acting{false};      ///< stand-on: Rule 17(b) has applied (stays set until released)
+  /// stand-on: course-keeping is suspended by a duty to act for another ship; when it resumes,
+  /// the course and speed to keep are taken afresh.
+  bool suspended{false};
   EncounterGeometry last;  ///< the latest geometry
 };
 
@@ -116,6 +119,8 @@ class EncounterLatch {
                                  double own_speed, Vec2 own_velocity, Vec2 other_position, Vec2 other_velocity,
                                  double radii_sum);
   const LatchedEncounter* find(const std::string& ship) const;
+  /// Mutable access for the planner (suspending and resuming course-keeping); null if unknown.
+  LatchedEncounter* find(const std::string& ship);
   const std::map<std::string, LatchedEncounter>& all() const { return latched_; }
   const ColregsThresholds& thresholds() const { return th_; }
 
@@ -150,7 +155,20 @@ struct ComplianceVerdict {
 ///  - crossing-stand-on / overtaken: kept course and speed until Rule 17(b) applied (then, for a
 ///    crossing, no turn to port: Rule 17(c)), and no collision (CPA > hull radii sum);
 ///  - overtaking: CPA >= min_passing_distance (kept clear).
+/// `excused`: time intervals [from, to] in which a duty to act for another ship suspends this
+/// ship's stand-on course-keeping (Rule 17 yields to Rules 13-16 toward others); the course
+/// and speed to keep are taken afresh after each. Head-on "port to port" is judged in the frame
+/// of the latched heading (the ship ends on the port side of our original course line), so a
+/// wide starboard turn that lets it pass astern still counts.
 ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& samples, double own_radius, double other_radius,
-                                 const ColregsThresholds& th);
+                                 const ColregsThresholds& th,
+                                 const std::vector<std::pair<double, double>>& excused = {});
+
+/// Judges every ship of one run together: per_ship[i] are own and ship i sampled at the same
+/// times, radii[i] ship i's hull radius. Each ship's latched give-way, head-on or overtaking
+/// duty (from latching until the encounter is over) excuses the others' stand-on duties.
+std::vector<ComplianceVerdict> judgeEncounters(const std::vector<std::vector<EncounterSample>>& per_ship,
+                                               double own_radius, const std::vector<double>& radii,
+                                               const ColregsThresholds& th);
 
 }  // namespace usvplan

@@ -80,8 +80,9 @@ class DistCritic final : public Critic {
 
 /// D* of eqs. 18-19 (reading in docs/local-planners.md): every obstacle i in play has the speed
 /// factor psi_i = sum_j V_j / (V_i + sum_j V_j) (1 for an island, in [1/2, 1) for a moving ship);
-/// a sample's score is its smallest speed-weighted clearance min_i psi_i * d_i, capped at
-/// params.dwa_dist_cap. A fast ship at 30 m thus counts like an island at 15 m or less.
+/// a sample's score is min_i psi_i * min(d_i, cap): eq. 18's psi times the capped DWA dist of
+/// each obstacle, the nearest in that measure counting. A fast ship at 30 m thus counts like an
+/// island at 15 m or less.
 class DStarCritic final : public Critic {
  public:
   DStarCritic(double weight, double cap) : weight_(weight), cap_(cap) {}
@@ -89,7 +90,7 @@ class DStarCritic final : public Critic {
   double weight() const override { return weight_; }
   void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
   double score(const Candidate& c) const override;
-  /// psi per ctx.ships entry after prepare (0 for ships not in play).
+  /// psi per ctx.ships entry after prepare (0 for ships not in play: no sample within the cap).
   const std::vector<double>& speedFactors() const { return psi_; }
 
  private:
@@ -141,6 +142,7 @@ class ColregsCritic final : public Critic {
 
  private:
   EncounterLatch latch_;
+  bool hinting_{false};  ///< last cycle steered for an avoidance course (hysteresis)
   const std::vector<Candidate>* candidates_{nullptr};
   std::vector<char> keep_;
   std::string note_;

@@ -39,6 +39,8 @@ struct Candidate {
   /// both radii, exact between samples for straight relative motion); <= 0 means contact.
   std::vector<double> ship_clearance;
   std::vector<double> end_ship_clearance;  ///< m per ship, hull-to-hull gap at the end state
+  /// s, first rollout time at which it touches an island or a hull (+inf: never in the horizon).
+  double contact_time{std::numeric_limits<double>::infinity()};
   bool widened{false};  ///< a dead-end sample (outside the dynamic window)
   // Set by the planner's critic loop:
   bool vetoed{false};
@@ -66,6 +68,9 @@ class TrajectoryGenerator {
   /// Rolls out the given commands and measures their clearances.
   void generateCommands(const LocalContext& ctx, const std::vector<VesselCommand>& commands,
                         std::vector<Candidate>& out);
+  /// Sharpens contact_time from the step it falls in to the instant (bisection on the island
+  /// segment, the exact root for a hull), for the dead end's choice among colliding samples.
+  void refineContactTimes(const LocalContext& ctx, std::vector<Candidate>& cands) const;
 
  private:
   void rollout(const LocalContext& ctx, const VesselModel& model, VesselCommand cmd, Candidate& c) const;

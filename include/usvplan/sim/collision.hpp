@@ -33,7 +33,8 @@ std::optional<StepInterval> discContact(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1, doub
 /// A disc of `radius` whose centre moves a -> b against one island outline.
 struct IslandContact {
   int island{-1};
-  StepInterval when;  ///< enter: first touch (bisection to 1e-6 of the step); exit: 1 if still touching at b, else = enter
+  StepInterval
+      when;  ///< enter: first touch (bisection to 1e-6 of the step); exit: 1 if still touching at b, else = enter
 };
 /// Every island of `islands` the swept disc touches (outline within `radius` of the segment
 /// [a, b], which is ObstacleMap::segmentClearance <= radius; a segment wholly inside counts),

@@ -51,9 +51,7 @@ class VesselModel {
   /// running at `speed`. Default: none.
   virtual std::vector<ManoeuvreTrial> manoeuvreTrials(double /*speed*/) const { return {}; }
   /// Velocity over ground of state s in current c.
-  static Vec2 groundVelocity(const VesselState& s, Vec2 current) {
-    return Vec2{s.u, s.v}.rotated(s.heading) + current;
-  }
+  static Vec2 groundVelocity(const VesselState& s, Vec2 current) { return Vec2{s.u, s.v}.rotated(s.heading) + current; }
 };
 
 /// The kinematic model: u and r follow the command within the vessel's acceleration and

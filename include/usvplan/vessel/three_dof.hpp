@@ -38,27 +38,27 @@ namespace usvplan {
 
 struct ThreeDofParams {
   std::string preset{"viknes830"};
-  double mass{3980};          ///< m, kg
-  double inertia{19703};      ///< I_z, kg m^2
-  double added_surge{0};      ///< -X_udot, kg
-  double added_sway{0};       ///< -Y_vdot, kg
-  double added_yaw{0};        ///< -N_rdot, kg m^2
-  double damp_u{50};          ///< X_u, N s/m (magnitude)
-  double damp_uu{135};        ///< X_|u|u, N s^2/m^2
-  double damp_v{200};         ///< Y_v, N s/m
-  double damp_vv{2000};       ///< Y_|v|v, N s^2/m^2
-  double damp_r{3224};        ///< N_r, N m s
-  double damp_rrr{3224};      ///< N_rrr, N m s^3
-  double fx_max{13100};       ///< N, full ahead
-  double fx_min{-6550};       ///< N, full astern
-  double fy_max{645};         ///< N, rudder side force limit
-  double rudder_arm{4.0};     ///< m, rudder behind the centre of gravity
+  double mass{3980};       ///< m, kg
+  double inertia{19703};   ///< I_z, kg m^2
+  double added_surge{0};   ///< -X_udot, kg
+  double added_sway{0};    ///< -Y_vdot, kg
+  double added_yaw{0};     ///< -N_rdot, kg m^2
+  double damp_u{50};       ///< X_u, N s/m (magnitude)
+  double damp_uu{135};     ///< X_|u|u, N s^2/m^2
+  double damp_v{200};      ///< Y_v, N s/m
+  double damp_vv{2000};    ///< Y_|v|v, N s^2/m^2
+  double damp_r{3224};     ///< N_r, N m s
+  double damp_rrr{3224};   ///< N_rrr, N m s^3
+  double fx_max{13100};    ///< N, full ahead
+  double fx_min{-6550};    ///< N, full astern
+  double fy_max{645};      ///< N, rudder side force limit
+  double rudder_arm{4.0};  ///< m, rudder behind the centre of gravity
   // Low-level controllers (per-unit-inertia gains: tau = M·(kp·e + ki·∫e) + feed-forward).
-  double surge_kp{1.0};       ///< 1/s
-  double surge_ki{0.2};       ///< 1/s^2
-  double yaw_kp{2.0};         ///< 1/s
-  double yaw_ki{1.0};         ///< 1/s^2
-  double internal_dt{0.01};   ///< s, fixed RK4 step
+  double surge_kp{1.0};      ///< 1/s
+  double surge_ki{0.2};      ///< 1/s^2
+  double yaw_kp{2.0};        ///< 1/s
+  double yaw_ki{1.0};        ///< 1/s^2
+  double internal_dt{0.01};  ///< s, fixed RK4 step
 };
 
 /// Preset names: viknes830, viknes830-fast, telemetron (alias of viknes830-fast).
@@ -74,9 +74,9 @@ struct BodyForces {
 /// The steady turn the model settles into for a command (u, r): what the controllers hold,
 /// solved algebraically from the model's equations (no simulation).
 struct SteadyTurn {
-  double u{0}, v{0}, r{0};  ///< settled relative velocities
-  double fx{0}, fy{0};      ///< actuator forces that hold them
-  double radius{0};         ///< m, sqrt(u^2 + v^2)/|r| (infinite for r = 0)
+  double u{0}, v{0}, r{0};     ///< settled relative velocities
+  double fx{0}, fy{0};         ///< actuator forces that hold them
+  double radius{0};            ///< m, sqrt(u^2 + v^2)/|r| (infinite for r = 0)
   bool thrust_limited{false};  ///< fx_max reached: u settles below the command
 };
 
