@@ -40,6 +40,8 @@ target_compile_options(usvplan_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
 # rescale_policy.hpp): keep it a warning, not an error, so a Release -Werror build stays honest.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(usvplan_options INTERFACE -Wno-error=maybe-uninitialized)
+  # GCC 12 bug 105329: -Wrestrict false positives in std::string concatenation at -O3.
+  target_compile_options(usvplan_options INTERFACE -Wno-error=restrict)
 endif()
 if(USVPLAN_WERROR)
   target_compile_options(usvplan_options INTERFACE -Werror)

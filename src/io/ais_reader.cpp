@@ -61,6 +61,7 @@ bool readRecord(std::istream& in, std::vector<std::string>& fields, std::size_t&
 struct Report {
   UtcSeconds time;
   LatLon where;
+  Vec2 local;  // `where` projected
   std::optional<double> sog, cog;  // m/s; compass degrees
   std::size_t line;
 };
@@ -141,7 +142,7 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
       ++no_position;
       continue;
     }
-    Report r{*when, {*lat, *lon}, std::nullopt, std::nullopt, line};
+    Report r{*when, {*lat, *lon}, projection.toLocal({*lat, *lon}), std::nullopt, std::nullopt, line};
     if (c_sog)
       if (auto s = number(f[*c_sog], "SOG", line); s && *s >= 0.0 && *s < 102.25) r.sog = *s * kKnot;  // 102.3 = n/a
     if (c_cog)
@@ -167,7 +168,7 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
         continue;
       }
       if (!clean.empty() && options.max_speed > 0.0) {
-        const double d = distance(projection.toLocal(r.where), projection.toLocal(clean.back().where));
+        const double d = distance(r.local, clean.back().local);
         if (d / (r.time - clean.back().time) > options.max_speed) {
           ++glitches;
           continue;
@@ -176,7 +177,7 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
       clean.push_back(r);
     }
     v.reports = std::move(clean);
-    for (const Report& r : v.reports) v.inside += bounds.contains(projection.toLocal(r.where));
+    for (const Report& r : v.reports) v.inside += bounds.contains(r.local);
     if (v.inside == 0) {
       ++outside;
       continue;
@@ -211,7 +212,7 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
     std::vector<Vec2> points;
     for (const Report& r : v->reports) {
       times.push_back(r.time - t0);
-      points.push_back(projection.toLocal(r.where));
+      points.push_back(r.local);
     }
     const Report& only = v->reports.front();
     if (v->reports.size() == 1 && only.sog && only.cog) {
@@ -239,7 +240,8 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
                                   vessels.size(), out.ships.size(), out.ships.size() == 1 ? "" : "s",
                                   formatUtcTime(t0)));
   if (no_position > 0) out.notes.push_back(fmt::format("ais: {} reports without a position (LAT 91 / LON 181) skipped", no_position));
-  if (duplicates > 0) out.notes.push_back(fmt::format("ais: {} reports repeating an instant dropped", duplicates));
+  if (duplicates > 0)
+    out.notes.push_back(fmt::format("ais: {} report{} repeating an instant dropped", duplicates, duplicates == 1 ? "" : "s"));
   if (glitches > 0)
     out.notes.push_back(fmt::format("ais: {} reports implying more than {} m/s from the previous one dropped as glitches",
                                     glitches, options.max_speed));
