@@ -91,8 +91,8 @@ TEST_P(OmplPlannerTest, RecordsTheTreeWhenAsked) {
 
 INSTANTIATE_TEST_SUITE_P(Peers, OmplPlannerTest,
                          ::testing::Values("ompl-rrtstar", "ompl-informed-rrtstar", "ompl-bitstar"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            for (char& ch : n) if (ch == '-') ch = '_';
                            return n;
                          });
