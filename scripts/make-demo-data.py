@@ -262,11 +262,15 @@ data:
 
 # AIS: ships sail straight legs at constant speed; one report per minute with a little position
 # noise, plus a few of AIS's own defects (not-available Heading 511, a repeated report).
+# Timed so that each meets the USV's route (as it sails with coc-rrtstar + proposed, seed 1)
+# within a few hundred metres if nobody gave way: KAROLINE is overtaken near 54.99N at
+# t ~ 1200 s, BELT FERRY crosses from starboard near 55.23N at t ~ 3700 s, NORDIC TRADER
+# meets it head-on near 55.34N at t ~ 4750 s.
 SHIPS = [
     # mmsi, name, type, length, width, legs [(lat, lon)], speed kn, t0 s
-    (219000101, "NORDIC TRADER", 70, 180, 30, [(55.62, 10.86), (55.30, 10.90), (54.80, 10.98)], 13.0, 0),
-    (219000202, "BELT FERRY", 60, 110, 20, [(55.23, 11.22), (55.23, 10.62)], 15.0, 1500),
-    (219000303, "KAROLINE", 30, 24, 7, [(54.95, 10.99), (55.40, 10.88)], 6.0, 0),
+    (219000101, "NORDIC TRADER", 70, 180, 30, [(55.62, 10.89), (55.30, 10.93), (54.80, 11.01)], 13.0, 0),
+    (219000202, "BELT FERRY", 60, 110, 20, [(55.23, 11.22), (55.23, 10.62)], 15.0, 1700),
+    (219000303, "KAROLINE", 30, 24, 7, [(54.957, 10.952), (55.12, 10.925)], 6.0, 0),
 ]
 
 

@@ -8,4 +8,7 @@ target_compile_definitions(usvplan_tests PRIVATE
   USVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   USVPLAN_CLI="$<TARGET_FILE:usvplan_cli>")
 add_dependencies(usvplan_tests usvplan_cli)
-gtest_discover_tests(usvplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# Suites named Long* (whole-scene figures, many seeds) get the label `long`: `make test` and CI
+# leave them out (ctest -LE long); `ctest -L long` runs them.
+gtest_discover_tests(usvplan_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Long*" PROPERTIES LABELS unit)
+gtest_discover_tests(usvplan_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Long*" PROPERTIES LABELS long TIMEOUT 3600)

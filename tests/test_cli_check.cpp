@@ -116,7 +116,8 @@ const BadCase kBadCases[] = {
     {"tab-indent.yaml", "tab character in the indentation of line 13"},
     {"syntax-unclosed-bracket.yaml", "YAML syntax error at line 4"},
     {"syntax-bad-indent.yaml", "YAML syntax error at line 12"},
-    {"two-documents.yaml", "holds 2 YAML documents"},
+    {"two-documents.yaml", "holds more than one YAML document"},
+    {"stray-comma.yaml", "YAML syntax error at line 3, column 1: unexpected ','"},  // yaml-cpp 0.7 alone loops forever
     {"top-level-sequence.yaml", "expected a mapping of scenario keys at the top level"},
 };
 

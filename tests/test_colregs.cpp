@@ -42,8 +42,12 @@ const GeometryCase kCases[] = {
     // Rule 14 head-on: within +-15 deg of dead ahead and of the reciprocal course.
     {"dead ahead, reciprocal", kOwn, 0, 150, 180, 5, T::HeadOn, T::HeadOn},
     {"14 deg to port, reciprocal", kOwn, 14, 100, 180, 5, T::HeadOn, T::HeadOn},
-    {"16 deg to port, reciprocal", kOwn, 16, 100, 180, 5, T::CrossingStandOn, T::CrossingStandOn},
-    {"16 deg to starboard, reciprocal", kOwn, -16, 100, 180, 5, T::CrossingGiveWay, T::CrossingGiveWay},
+    {"16 deg to port, reciprocal: in doubt, head-on (14(c))", kOwn, 16, 100, 180, 5, T::HeadOn, T::HeadOn},
+    {"29 deg to starboard, reciprocal", kOwn, -29, 70, 180, 5, T::HeadOn, T::HeadOn},
+    {"31 deg to port, reciprocal", kOwn, 31, 70, 180, 5, T::CrossingStandOn, T::CrossingStandOn},
+    {"31 deg to starboard, reciprocal", kOwn, -31, 70, 180, 5, T::CrossingGiveWay, T::CrossingGiveWay},
+    {"16 deg to starboard, course 16 deg off reciprocal", kOwn, -16, 100, 164, 5, T::CrossingGiveWay,
+     T::CrossingGiveWay},
     {"ahead, course 14 deg off reciprocal", kOwn, -1, 100, 166, 5, T::HeadOn, T::HeadOn},
     {"ahead, course 16 deg off reciprocal", kOwn, -1, 100, 164, 5, T::CrossingGiveWay, T::CrossingGiveWay},
     // Rule 15 crossing: sides up to 112.5 deg from dead ahead; beyond, the ship overtakes us.
@@ -118,12 +122,12 @@ TEST(ColregsLatch, HoldsTheTypeWhileTheGeometryWobbles) {
   const Vec2 own_v{10, 0};
   // t = 0: dead ahead on a reciprocal course.
   EXPECT_EQ(latch.update("TS1", 0.0, {0, 0}, 0.0, 10, own_v, {150, 0}, {-5, 0}, 8).type, EncounterType::HeadOn);
-  // t = 1: the bearing wobbles to 20 deg to port: on its own that geometry is a port crossing...
-  const Vec2 wobble = Vec2::polar(100, 20 * kDeg);
+  // t = 1: the bearing wobbles to 35 deg to port: on its own that geometry is a port crossing...
+  const Vec2 wobble = Vec2::polar(60, 35 * kDeg);
   ASSERT_EQ(classifyEncounter({0, 0}, 0.0, own_v, wobble, {-5, 0}, PlannerParams{}).type, EncounterType::CrossingStandOn);
   // ... but the latched type stays head-on.
   EXPECT_EQ(latch.update("TS1", 1.0, {0, 0}, 0.0, 10, own_v, wobble, {-5, 0}, 8).type, EncounterType::HeadOn);
-  EXPECT_EQ(latch.update("TS1", 2.0, {0, 0}, 0.0, 10, own_v, Vec2::polar(100, -20 * kDeg), {-5, 0}, 8).type,
+  EXPECT_EQ(latch.update("TS1", 2.0, {0, 0}, 0.0, 10, own_v, Vec2::polar(60, -35 * kDeg), {-5, 0}, 8).type,
             EncounterType::HeadOn);
   EXPECT_EQ(latch.find("TS1")->t_latched, 0.0);
   // Passed (TCPA < 0, range opening): released.

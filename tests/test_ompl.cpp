@@ -67,7 +67,7 @@ TEST_P(OmplPlannerTest, SameSeedSamePathOtherSeedOtherPath) {
   const Scenario s = smallScene();
   auto planner = makeGlobalPlanner(GetParam(), s.params);
   PlanRequest request = PlanRequest::fromScenario(s);
-  request.budget.iterations = 600;
+  request.budget.iterations = 1500;  // BIT* counts its iterations finer than RRT*: 600 can be too few
   Rng a(3), b(3), c(4);
   const PlanResult ra = planner->plan(request, a);
   const PlanResult rb = makeGlobalPlanner(GetParam(), s.params)->plan(request, b);

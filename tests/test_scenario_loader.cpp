@@ -252,6 +252,16 @@ TEST(ScenarioLoader, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_NE(e.problem().find("nesting deeper than 64"), std::string::npos) << e.what();
 }
 
+TEST(ScenarioLoader, StrayTopLevelCommaIsASyntaxErrorNotAHang) {
+  // yaml-cpp 0.7's LoadAll loops forever on these (jbeder/yaml-cpp#1040); found by fuzzing.
+  for (const std::string text : {",", "# comment\n,", "[],", "{},", "!,", "&a ,", "format: 1\n...\n,"}) {
+    const InputError e = refusal(text);
+    EXPECT_NE(e.problem().find("YAML syntax error"), std::string::npos) << text << ": " << e.what();
+  }
+  const InputError two = refusal(kBase + "---\n" + kBase);
+  EXPECT_NE(two.problem().find("more than one YAML document"), std::string::npos) << two.what();
+}
+
 TEST(ScenarioLoader, BracketsInCommentsQuotesAndPlainTextAreNotNesting) {
   std::string yaml = "# " + std::string(100, '[') + "\n" + kBase;
   yaml = replaced(yaml, "name: bad-example", "name: x" + std::string(100, '{'));

@@ -33,7 +33,9 @@ TEST(Sweep, VesselSpeedAgainstSailingTimeIsMonotone) {
     EXPECT_DOUBLE_EQ(rows[i].time_sd, 0.0);  // astar is deterministic
     // Still water: time = length / speed, and the route does not depend on the speed.
     EXPECT_NEAR(rows[i].time_mean * rows[i].point[0], rows[0].time_mean * rows[0].point[0], 1e-6);
-    if (i > 0) EXPECT_LT(rows[i].time_mean, rows[i - 1].time_mean);
+    if (i > 0) {
+      EXPECT_LT(rows[i].time_mean, rows[i - 1].time_mean);
+    }
   }
 }
 

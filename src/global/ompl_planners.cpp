@@ -7,7 +7,7 @@
 //   motions    ObstacleMap::segmentFree on the inflated islands: exact segments, no stepping
 //   objective  eq. 6 sailing time of the leg in the direction of travel, +inf where the current
 //              forbids it; asymmetric (isSymmetric() false); heuristics |b - a| / (V + c_max)
-//   goal       GoalState at the goal point (threshold 0: the path ends at the goal, as usvplan's do)
+//   goal       GoalState at the goal point (threshold 1 nm: the path ends at the goal, as usvplan's do)
 //
 // Why the current lives in the objective and not in the motion validator: RRTstar reuses a
 // validity check made nbh -> new when it rewires new -> nbh, so a direction-dependent validator
@@ -254,7 +254,10 @@ OmplProblem makeProblem(const Scenario& s, const PlanRequest& request, const std
   goal->setState(goal_state);
   // The goal point itself, not the tolerance disc: every usvplan planner ends its path at the
   // goal, and RRTstar stopping on the near rim of a 10 m disc would gain ~1 s on scene 1.
-  goal->setThreshold(0.0);
+  // Not 0: 1.5.2's GoalRegion::isSatisfied tests distance < threshold (strictly), so with 0
+  // RRTstar never accepts the goal sample it has just copied and reports only an approximate
+  // solution. A nanometre is "the goal point" for any vessel.
+  goal->setThreshold(1e-9);
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<SailingTimeObjective>(si, s, request.t0, top_speed));
   return {si, pdef, top_speed};
@@ -361,7 +364,6 @@ PlanResult OmplPlanner::plan(const PlanRequest& request, Rng& rng) {
     return false;
   });
   const ob::PlannerStatus status = planner->solve(ptc);
-
   result.iterations = iterations();
   result.tree_size = tree_size();
   if (status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution()) {

@@ -6,6 +6,7 @@
 //   5. assembly and the cross-checks that need several sections (start/goal vs islands).
 #include "usvplan/io/scenario_loader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <fmt/format.h>
@@ -846,6 +847,40 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   return finish(d, ctx);
 }
 
+/// Counts the events of a parse and nothing else.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// Documents in the text: 0, 1, or 2 for "more than one". Not YAML::LoadAll: yaml-cpp 0.7
+/// loops forever on a stray top-level ',' (jbeder/yaml-cpp#1040, fixed upstream by PR #1319),
+/// because the parser reports a new empty document without consuming the token. A document
+/// that starts where the previous one started is that stuck token: a syntax error.
+std::size_t countDocuments(const std::string& yaml, const Ctx& ctx) {
+  std::istringstream in(yaml);
+  YAML::Parser parser(in);
+  DocumentStarts events;
+  while (events.starts.size() < 3 && parser.HandleNextDocument(events)) {
+    const auto& m = events.starts;
+    if (m.size() < 2 || m[m.size() - 1].pos != m[m.size() - 2].pos) continue;
+    const auto at = static_cast<std::size_t>(m.back().pos);
+    failFile(ctx, fmt::format("YAML syntax error at line {}, column {}: unexpected '{}' outside brackets",
+                              m.back().line + 1, m.back().column + 1, at < yaml.size() ? yaml[at] : '?'));
+  }
+  if (events.starts.size() == 3) return 2;
+  return std::min<std::size_t>(events.starts.size(), 2);
+}
+
 }  // namespace
 
 const char* eddyModelName(EddyModel model) {
@@ -861,16 +896,16 @@ Scenario loadScenarioFromString(const std::string& yaml, const std::filesystem::
                                 const std::string& display_name) {
   const Ctx ctx{display_name, base_dir};
   prescan(yaml, ctx);
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(yaml);
+    if (const std::size_t docs = countDocuments(yaml, ctx); docs == 0) failFile(ctx, "empty file (no YAML document in it)");
+    else if (docs > 1) failFile(ctx, "holds more than one YAML document (---); a scenario is exactly one");
+    root = YAML::Load(yaml);  // one document: Load parses only the first
   } catch (const YAML::Exception& e) {
     if (e.mark.is_null()) failFile(ctx, "YAML error: " + e.msg);
     failFile(ctx, fmt::format("YAML syntax error at line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1, e.msg));
   }
-  if (docs.empty()) failFile(ctx, "empty file (no YAML document in it)");
-  if (docs.size() > 1) failFile(ctx, fmt::format("holds {} YAML documents; a scenario is exactly one", docs.size()));
-  return readScenario(docs.front(), ctx);
+  return readScenario(root, ctx);
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {

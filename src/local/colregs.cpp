@@ -10,6 +10,8 @@ namespace {
 constexpr double kRad2Deg = 180.0 / kPi;
 /// Judge: the other ship counts as "ahead" / "astern" at the CPA within this of the bow / stern.
 constexpr double kAheadAsternSector = kPi / 8.0;
+/// Judge: a latch within this of a sector boundary may be judged as the neighbouring type.
+constexpr double kBoundaryMargin = 2.0 * kPi / 180.0;
 
 const char* sideName(double relative_bearing) {
   const double a = std::abs(relative_bearing);
@@ -83,9 +85,10 @@ EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec
     a.sector_type = EncounterType::Overtaking;  // we are more than 22.5 deg abaft its beam (Rule 13(b))
   } else if (std::abs(g.relative_bearing) > th.sideSector()) {
     a.sector_type = EncounterType::Overtaken;
-  } else if (std::abs(g.relative_bearing) <= th.headon_sector &&
+  } else if (std::abs(g.relative_bearing) <= std::max(th.headon_sector, th.headon_doubt_sector) &&
              std::abs(wrapAngle(g.course_difference - kPi)) <= th.headon_sector) {
-    a.sector_type = EncounterType::HeadOn;  // ahead and on a (nearly) reciprocal course (Rule 14(b))
+    // (Nearly) ahead on a (nearly) reciprocal course: Rule 14(b), and 14(c) when in doubt.
+    a.sector_type = EncounterType::HeadOn;
   } else {
     // Rule 15: a ship on our starboard side (dead ahead included: in doubt, give way).
     a.sector_type = g.relative_bearing <= 0.0 ? EncounterType::CrossingGiveWay : EncounterType::CrossingStandOn;
@@ -205,76 +208,102 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
   }
   const double radii = own_radius + other_radius;
 
-  switch (type) {
-    case EncounterType::HeadOn:
-    case EncounterType::CrossingGiveWay: {
-      if (max_starboard < th.min_apparent_turn)
-        addReason(v, fmt::format("no apparent starboard turn (largest {:.1f} deg)", max_starboard * kRad2Deg));
-      if (max_port > th.min_apparent_turn) addReason(v, fmt::format("turned to port by {:.1f} deg", max_port * kRad2Deg));
-      // Port to port: at the CPA it lies on the port side of our course line as latched.
-      if (type == EncounterType::HeadOn && rel_cpa.dot(Vec2::polar(1.0, held_heading).perp()) <= 0.0)
-        addReason(v, "did not pass port to port");
-      if (type == EncounterType::CrossingGiveWay) {
-        // Crossing its track line (its lateral side of us changes sign) while ahead of its bow.
-        for (std::size_t i = i_latch; i < i_last; ++i) {
-          const Vec2 d0 = s[i].other_velocity.normalized(), d1 = s[i + 1].other_velocity.normalized();
-          const Vec2 r0 = s[i].own_position - s[i].other_position, r1 = s[i + 1].own_position - s[i + 1].other_position;
-          const double l0 = r0.dot(d0.perp()), l1 = r1.dot(d1.perp());
-          if ((l0 > 0.0) == (l1 > 0.0)) continue;
-          const double f = l0 / (l0 - l1);
-          const double along = (1.0 - f) * r0.dot(d0) + f * r1.dot(d1);
-          if (along > 0.0) {
-            addReason(v, fmt::format("crossed ahead of its bow ({:.0f} m ahead) at t = {:.1f} s", along, s[i].t));
+  auto judgeAs = [&](EncounterType t) {
+    ComplianceVerdict r = v;
+    r.type = encounterTypeName(t);
+    switch (t) {
+      case EncounterType::HeadOn:
+      case EncounterType::CrossingGiveWay: {
+        if (max_starboard < th.min_apparent_turn)
+          addReason(r, fmt::format("no apparent starboard turn (largest {:.1f} deg)", max_starboard * kRad2Deg));
+        if (max_port > th.min_apparent_turn) addReason(r, fmt::format("turned to port by {:.1f} deg", max_port * kRad2Deg));
+        // Port to port: at the CPA it lies on the port side of our course line as latched.
+        if (t == EncounterType::HeadOn && rel_cpa.dot(Vec2::polar(1.0, held_heading).perp()) <= 0.0)
+          addReason(r, "did not pass port to port");
+        if (t == EncounterType::CrossingGiveWay) {
+          // Crossing its track line (its lateral side of us changes sign) while ahead of its bow.
+          for (std::size_t i = i_latch; i < i_last; ++i) {
+            const Vec2 d0 = s[i].other_velocity.normalized(), d1 = s[i + 1].other_velocity.normalized();
+            const Vec2 r0 = s[i].own_position - s[i].other_position, r1 = s[i + 1].own_position - s[i + 1].other_position;
+            const double l0 = r0.dot(d0.perp()), l1 = r1.dot(d1.perp());
+            if ((l0 > 0.0) == (l1 > 0.0)) continue;
+            const double f = l0 / (l0 - l1);
+            const double along = (1.0 - f) * r0.dot(d0) + f * r1.dot(d1);
+            if (along > 0.0) {
+              addReason(r, fmt::format("crossed ahead of its bow ({:.0f} m ahead) at t = {:.1f} s", along, s[i].t));
+              break;
+            }
+          }
+        }
+        if (r.cpa < th.min_passing_distance)
+          addReason(r, fmt::format("CPA {:.1f} m < {:.1f} m", r.cpa, th.min_passing_distance));
+        break;
+      }
+      case EncounterType::CrossingStandOn:
+      case EncounterType::Overtaken: {
+        std::size_t i_act = i_last + 1;
+        for (std::size_t i = i_latch; i <= i_last; ++i) {
+          const ClosestApproach cpa =
+              closestApproach(s[i].other_position - s[i].own_position, s[i].other_velocity - ownVelocity(s, i));
+          if (rule17bApplies(cpa, radii, th)) {
+            i_act = i;
             break;
           }
         }
-      }
-      if (v.cpa < th.min_passing_distance)
-        addReason(v, fmt::format("CPA {:.1f} m < {:.1f} m", v.cpa, th.min_passing_distance));
-      break;
-    }
-    case EncounterType::CrossingStandOn:
-    case EncounterType::Overtaken: {
-      std::size_t i_act = i_last + 1;
-      for (std::size_t i = i_latch; i <= i_last; ++i) {
-        const ClosestApproach cpa =
-            closestApproach(s[i].other_position - s[i].own_position, s[i].other_velocity - ownVelocity(s, i));
-        if (rule17bApplies(cpa, radii, th)) {
-          i_act = i;
-          break;
+        // Course and speed to keep: as latched, and afresh after each excused interval.
+        double worst_course = 0.0, worst_speed = 0.0, ref_heading = held_heading, ref_u = held_u;
+        bool was_excused = false;
+        for (std::size_t i = i_latch; i < i_act && i <= i_last; ++i) {
+          if (inAny(excused, s[i].t)) {
+            was_excused = true;
+            continue;
+          }
+          if (was_excused) ref_heading = s[i].own_heading, ref_u = s[i].own_u, was_excused = false;
+          worst_course = std::max(worst_course, std::abs(angleDiff(s[i].own_heading, ref_heading)));
+          worst_speed = std::max(worst_speed, std::abs(s[i].own_u - ref_u));
         }
-      }
-      // Course and speed to keep: as latched, and afresh after each excused interval.
-      double worst_course = 0.0, worst_speed = 0.0, ref_heading = held_heading, ref_u = held_u;
-      bool was_excused = false;
-      for (std::size_t i = i_latch; i < i_act && i <= i_last; ++i) {
-        if (inAny(excused, s[i].t)) {
-          was_excused = true;
-          continue;
+        if (worst_course > th.course_tolerance)
+          addReason(r, fmt::format("did not keep course before Rule 17(b) (off by {:.1f} deg)", worst_course * kRad2Deg));
+        if (worst_speed > th.speed_tolerance)
+          addReason(r, fmt::format("did not keep speed before Rule 17(b) (off by {:.2f} m/s)", worst_speed));
+        if (t == EncounterType::CrossingStandOn && i_act <= i_last) {
+          double port_after = 0.0;  // Rule 17(c): no turn to port for a ship on the port side
+          for (std::size_t i = i_act; i <= i_last; ++i)
+            port_after = std::max(port_after, angleDiff(s[i].own_heading, s[i_act].own_heading));
+          if (port_after > th.min_apparent_turn)
+            addReason(r, fmt::format("turned to port by {:.1f} deg under Rule 17(b)", port_after * kRad2Deg));
         }
-        if (was_excused) ref_heading = s[i].own_heading, ref_u = s[i].own_u, was_excused = false;
-        worst_course = std::max(worst_course, std::abs(angleDiff(s[i].own_heading, ref_heading)));
-        worst_speed = std::max(worst_speed, std::abs(s[i].own_u - ref_u));
+        if (r.cpa <= radii) addReason(r, fmt::format("collision (CPA {:.1f} m)", r.cpa));
+        break;
       }
-      if (worst_course > th.course_tolerance)
-        addReason(v, fmt::format("did not keep course before Rule 17(b) (off by {:.1f} deg)", worst_course * kRad2Deg));
-      if (worst_speed > th.speed_tolerance)
-        addReason(v, fmt::format("did not keep speed before Rule 17(b) (off by {:.2f} m/s)", worst_speed));
-      if (type == EncounterType::CrossingStandOn && i_act <= i_last) {
-        double port_after = 0.0;  // Rule 17(c): no turn to port for a ship on the port side
-        for (std::size_t i = i_act; i <= i_last; ++i)
-          port_after = std::max(port_after, angleDiff(s[i].own_heading, s[i_act].own_heading));
-        if (port_after > th.min_apparent_turn)
-          addReason(v, fmt::format("turned to port by {:.1f} deg under Rule 17(b)", port_after * kRad2Deg));
-      }
-      if (v.cpa <= radii) addReason(v, fmt::format("collision (CPA {:.1f} m)", v.cpa));
-      break;
+      case EncounterType::Overtaking:
+        if (r.cpa < th.min_passing_distance)
+          addReason(r, fmt::format("did not keep clear: CPA {:.1f} m < {:.1f} m", r.cpa, th.min_passing_distance));
+        break;
+      case EncounterType::None: break;
     }
-    case EncounterType::Overtaking:
-      if (v.cpa < th.min_passing_distance)
-        addReason(v, fmt::format("did not keep clear: CPA {:.1f} m < {:.1f} m", v.cpa, th.min_passing_distance));
-      break;
-    case EncounterType::None: break;
+    return r;
+  };
+  v = judgeAs(type);
+  if (v.compliant) return v;
+  // At a sector boundary the planner, measuring its own velocity, may have latched the
+  // neighbouring type: judge under the readings a small margin either side, and accept one
+  // that complies (the benefit of the doubt, as Rule 14(c) gives it).
+  for (const double margin : {kBoundaryMargin, -kBoundaryMargin}) {
+    ColregsThresholds alt = th;
+    alt.headon_sector += margin;
+    alt.headon_doubt_sector += margin;
+    alt.overtaking_sector -= margin;
+    const EncounterType other = classifyEncounter(s[i_latch].own_position, s[i_latch].own_heading,
+                                                  ownVelocity(s, i_latch), s[i_latch].other_position,
+                                                  s[i_latch].other_velocity, alt)
+                                    .sector_type;
+    if (other == type || other == EncounterType::None) continue;
+    ComplianceVerdict r = judgeAs(other);
+    if (!r.compliant) continue;
+    r.reason = std::string("judged as ") + encounterTypeName(other) + " (latched at the boundary with " +
+               encounterTypeName(type) + ")";
+    return r;
   }
   return v;
 }

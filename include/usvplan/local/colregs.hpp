@@ -36,6 +36,11 @@ struct ColregsThresholds {
   double dcpa_safe{40};           ///< m, Rule 7: risk when DCPA < dcpa_safe (params.colregs_dcpa_safe)
   double headon_sector{0.2618};   ///< rad, Rule 14: half-width about dead ahead and about the reciprocal course
   double overtaking_sector{1.1781};  ///< rad, Rule 13: half-width of the astern sector (67.5 deg: 22.5 deg abaft the beam)
+  /// rad (30 deg), Rule 14(c) "in any doubt ... assume that it does exist": a ship on a course
+  /// within headon_sector of our reciprocal is head-on out to this bearing. On near-reciprocal
+  /// courses each ship sees the other on the same side, so the crossing rule would make both
+  /// give way (or both stand on): ill-posed, which is why Rule 14 covers them.
+  double headon_doubt_sector{0.5236};
   /// s, Rule 17(b): the stand-on ship acts once TCPA drops below this while DCPA is below the
   /// hull radii sum plus standon_act_margin (the give-way ship alone can no longer avoid collision).
   double standon_act_tcpa{12};
@@ -84,7 +89,8 @@ struct EncounterAssessment {
 /// Classifies one ship. own_velocity and other_velocity are over ground (CPA); the bearings are
 /// taken from own_heading (the bow) and from the other ship's course over ground.
 /// Precedence: overtaking (Rule 13(a) applies "notwithstanding" the others), overtaken,
-/// head-on, then crossing by side.
+/// head-on (bearing within headon_sector, or headon_doubt_sector in doubt, and course within
+/// headon_sector of reciprocal), then crossing by side.
 EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec2 own_velocity, Vec2 other_position,
                                       Vec2 other_velocity, const ColregsThresholds& th);
 EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec2 own_velocity, Vec2 other_position,
