@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 
 #include "usvplan/core/error.hpp"
@@ -114,7 +115,9 @@ TEST(SimEncounter, PassingShipCpaIsContinuousNotSampled) {
   EXPECT_NEAR(r.encounters[0].cpa, 50.0, 0.05);
   EXPECT_NEAR(r.encounters[0].t_cpa, 400.0 / 15.0, 0.01);
   EXPECT_EQ(r.encounters[0].side, "port");
-  EXPECT_EQ(r.encounters[0].type, "unclassified");
+  // DCPA 50 m is beyond colregs_dcpa_safe (40 m): never a risk of collision (Rule 7), no duty.
+  EXPECT_EQ(r.encounters[0].type, "none");
+  EXPECT_TRUE(r.encounters[0].compliant) << r.encounters[0].reason;
   ASSERT_EQ(r.closest_ship_distance.size(), 1u);
   EXPECT_NEAR(r.closest_ship_distance[0].second, 50.0 - 3.0 - 5.0, 0.05);
   EXPECT_EQ(r.collisions, 0);
@@ -225,6 +228,41 @@ TEST(SimLoop, Scene3ReplansOnTheLiveFieldAndIsDeterministic) {
   req.seed = 8;
   const SimResult c = simulate(req);
   EXPECT_NE(simResultToJson(a, &s, no_timings).dump(), simResultToJson(c, &s, no_timings).dump());
+}
+
+// Issue 6's scene-2 claim: the proposed local planner passes the three threat ships without a
+// collision and lawfully (each ship gets the type its geometry says), plain DWA does not.
+TEST(SimScene2, ProposedIsCompliantAndPlainDwaIsNot) {
+  const Scenario s = scene("scene2-ships.yaml");
+  SimRequest req;
+  req.scenario = &s;
+  req.global_planner = "coc-rrtstar";
+  req.local_planner = "proposed";
+  const SimResult p = simulate(req);
+  ASSERT_TRUE(p.reached_goal) << p.message;
+  EXPECT_EQ(p.collisions, 0) << eventLog(p);
+  ASSERT_EQ(p.encounters.size(), 3u);
+  std::map<std::string, std::string> types;
+  for (const EncounterRecord& e : p.encounters) {
+    types[e.ship] = e.type;
+    EXPECT_TRUE(e.compliant) << e.ship << " " << e.type << ": " << e.reason;
+  }
+  // TS1 comes from port across our bow (we stand on), TS2 is on the reciprocal course, TS3
+  // comes from starboard (we give way): scene2-ships.yaml's comments.
+  EXPECT_EQ(types["TS1"], "crossing-stand-on");
+  EXPECT_EQ(types["TS2"], "head-on");
+  EXPECT_EQ(types["TS3"], "crossing-give-way");
+
+  req.local_planner = "dwa";
+  const SimResult d = simulate(req);
+  int violations = d.collisions;
+  for (const EncounterRecord& e : d.encounters) violations += e.compliant ? 0 : 1;
+  EXPECT_GT(violations, 0) << "plain DWA knows no COLREGs, yet passed every ship lawfully";
+
+  req.local_planner = "none";
+  const SimResult n = simulate(req);
+  EXPECT_EQ(n.collisions, 3);  // every ship is on an exact collision course with the plan
+  for (const EncounterRecord& e : n.encounters) EXPECT_FALSE(e.compliant) << e.ship;
 }
 
 TEST(SimLoop, UnknownPlannersAreBadInput) {

@@ -80,7 +80,8 @@ std::string summary(const SimResult& r) {
     s +=
         fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
   for (const EncounterRecord& e : r.encounters)
-    s += fmt::format("  {}: CPA {:.1f} m at t = {:.1f} s ({} of the own ship)\n", e.ship, e.cpa, e.t_cpa, e.side);
+    s += fmt::format("  {}: {}, CPA {:.1f} m at t = {:.1f} s ({} of the own ship), {}\n", e.ship, e.type, e.cpa,
+                     e.t_cpa, e.side, e.compliant ? "compliant" : "NOT compliant: " + e.reason);
   return s;
 }
 

@@ -10,11 +10,31 @@
 
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/timer.hpp"
+#include "usvplan/local/colregs.hpp"
 #include "usvplan/sim/collision.hpp"
 #include "usvplan/sim/encounter_metrics.hpp"
 
 namespace usvplan {
 namespace {
+
+/// Fills in each encounter's COLREGs type and verdict (local/colregs.hpp's judge, all ships
+/// together so that a duty to one ship excuses stand-on course-keeping towards another). The
+/// CPA, its time and the side stay the tracker's: swept between steps, not sampled.
+void judgeCompliance(std::vector<EncounterRecord>& records, const std::vector<std::vector<EncounterSample>>& samples,
+                     const Scenario& sc) {
+  std::vector<double> radii;
+  for (const Ship& ship : sc.ships) radii.push_back(ship.radius);
+  const std::vector<ComplianceVerdict> verdicts =
+      judgeEncounters(samples, sc.vessel.radius, radii, colregsThresholds(sc.params));
+  for (EncounterRecord& r : records) {
+    for (std::size_t i = 0; i < sc.ships.size() && i < verdicts.size(); ++i) {
+      if (sc.ships[i].name != r.ship) continue;
+      r.type = verdicts[i].type;
+      r.compliant = verdicts[i].compliant;
+      r.reason = verdicts[i].reason;
+    }
+  }
+}
 
 /// Line-of-sight guidance on a polyline: tracks which leg the vessel is on (searching only a
 /// few legs ahead, so a path that doubles back cannot capture it) and puts the aim point
@@ -160,6 +180,12 @@ SimResult simulate(const SimRequest& request) {
 
   std::vector<ContactLatch> ship_latch(sc.ships.size()), island_latch(sc.islands.size());
   EncounterTracker encounters(sc.ships, sc.vessel.radius);
+  // Both ships at every control step, for the COLREGs judge after the run (type, compliance).
+  std::vector<std::vector<EncounterSample>> encounter_samples(sc.ships.size());
+  const auto sampleEncounters = [&](double at, const VesselState& o, const std::vector<ShipState>& ships) {
+    for (std::size_t i = 0; i < ships.size(); ++i)
+      encounter_samples[i].push_back({at, o.position, o.heading, o.u, ships[i].position, ships[i].velocity});
+  };
   res.trajectory.push_back({0.0, own.position.x, own.position.y, own.heading, own.u, own.r});
   std::vector<ShipState> ships_now = shipsAt(sc.ships, 0.0);
   long last_progress = -1;
@@ -252,6 +278,7 @@ SimResult simulate(const SimRequest& request) {
       }
     }
     encounters.update(t, dt, own, next, ships_now, ships_next);
+    sampleEncounters(t, own, ships_now);
 
     // --- the goal: first entry into the tolerance disc during the step ---
     const double step_len = distance(own.position, next.position);
@@ -270,10 +297,12 @@ SimResult simulate(const SimRequest& request) {
     res.trajectory.push_back({t1, own.position.x, own.position.y, own.heading, own.u, own.r});
     if (res.reached_goal) break;
   }
+  sampleEncounters(res.sailing_time, own, ships_now);
 
   if (request.progress) request.progress(res.sailing_time, P.sim_time_limit);
   res.collisions = static_cast<int>(res.collision_events.size());
   res.encounters = encounters.records();
+  judgeCompliance(res.encounters, encounter_samples, sc);
   res.closest_ship_distance = encounters.closestGaps();
   res.compute_time = res.global_compute_time + res.local_compute_time;
   if (res.reached_goal) res.events.push_back({res.sailing_time, "goal reached"});

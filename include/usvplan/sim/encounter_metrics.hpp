@@ -27,7 +27,8 @@ class EncounterTracker {
   /// (same order as the traffic) between t and t + dt.
   void update(double t, double dt, const VesselState& own0, const VesselState& own1,
               const std::vector<ShipState>& ships0, const std::vector<ShipState>& ships1);
-  /// type "unclassified", compliant = true: the COLREGs classifier fills those in.
+  /// CPA, time and side per ship; type "unclassified" and compliant = true until the simulator
+  /// runs the COLREGs judge over the whole run (local/colregs.hpp judgeEncounters).
   std::vector<EncounterRecord> records() const;
   /// Per ship: the smallest hull-to-hull gap (centre distance minus both radii; < 0 = overlap).
   std::vector<std::pair<std::string, double>> closestGaps() const;
