@@ -552,7 +552,9 @@ std::string renderTable(int table, const std::vector<RunRecord>& records) {
   std::ostringstream out;
   out << tableTitle(table) << (scene.empty() ? "" : " (" + scene + ")") << '\n';
   if (groups.empty()) return out.str() + "  (no runs)\n";
-  constexpr std::size_t kPlannerWidth = 24, kRunsWidth = 7, kColumnWidth = 19, kPaperWidth = 10;
+  constexpr std::size_t kRunsWidth = 7, kColumnWidth = 19, kPaperWidth = 10;
+  std::size_t planner_width = 24;  // widened to the longest name ("coc-rrtstar+dwa-colregs")
+  for (const Group& g : groups) planner_width = std::max(planner_width, g.planner.size() + 4);
   std::string current_pair;
   for (const Group& g : groups) {
     if (g.pair != current_pair) {
@@ -560,14 +562,14 @@ std::string renderTable(int table, const std::vector<RunRecord>& records) {
       out << '\n' << g.pair;
       const double ref = g.runs.front()->metric("reference_time");
       if (std::isfinite(ref)) out << fmt::format("   reference {:.2f} s", ref);
-      out << '\n' << pad("  planner", kPlannerWidth) << pad("ok", kRunsWidth);
+      out << '\n' << pad("  planner", planner_width) << pad("ok", kRunsWidth);
       for (const SummaryColumn& c : columns) out << pad(c.title, kColumnWidth);
       for (const char* m : paper) out << pad(fmt::format("paper {}", paperTitle(m)), kPaperWidth + 2);
       out << '\n';
     }
     std::size_t ok = 0;
     for (const RunRecord* r : g.runs) ok += r->success ? 1 : 0;
-    out << pad("  " + g.planner, kPlannerWidth) << pad(fmt::format("{}/{}", ok, g.runs.size()), kRunsWidth);
+    out << pad("  " + g.planner, planner_width) << pad(fmt::format("{}/{}", ok, g.runs.size()), kRunsWidth);
     for (const SummaryColumn& c : columns) out << pad(formatStat(columnStat(g, c), c), kColumnWidth);
     for (const char* m : paper) {
       const double v = paperFigure(table, g.endpoints, g.planner, m);
