@@ -31,12 +31,13 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS) -LE long
 	bash scripts/extra-tests.sh $(BUILD)
 
-# Address + undefined-behaviour sanitizers (CI runs this too).
+# Address + undefined-behaviour sanitizers (CI runs this too). -O1, as the sanitizers' authors
+# advise: about twice as fast as -O0 and still exact stack traces (no inlining of note).
 test-sanitize: deps
-	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DUSVPLAN_WERROR=ON -DUSVPLAN_SANITIZE=ON \
-	  -DUSVPLAN_BUILD_BENCH=OFF -DUSVPLAN_WITH_PYTHON=OFF
+	cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DUSVPLAN_WERROR=ON \
+	  -DUSVPLAN_SANITIZE=ON -DUSVPLAN_BUILD_BENCH=OFF -DUSVPLAN_WITH_PYTHON=OFF
 	cmake --build $(SAN_BUILD) -j$(JOBS)
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j$(JOBS) -LE long
 
 bench: build
