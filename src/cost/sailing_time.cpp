@@ -25,7 +25,8 @@ double legTime(const CurrentField& field, Vec2 a, Vec2 b, double speed, double t
   const double len = d.norm();
   if (len == 0.0) return 0.0;
   const Vec2 dir = d / len;
-  const int n = std::max(1, static_cast<int>(std::ceil(len / max_sublen)));
+  const double step = max_sublen > 0.0 ? max_sublen : field.integrationStep();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
   const double h = len / n;
   double t = t0;
   for (int i = 0; i < n; ++i) {

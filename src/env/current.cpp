@@ -76,6 +76,12 @@ bool SumField::hasData(Vec2 p, double t) const {
   return std::all_of(parts_.begin(), parts_.end(), [&](const auto& f) { return f->hasData(p, t); });
 }
 
+double SumField::integrationStep() const {
+  double h = std::numeric_limits<double>::infinity();
+  for (const auto& f : parts_) h = std::min(h, f->integrationStep());
+  return h;
+}
+
 double TimeVaryingEddyField::epochStart(double t) const {
   return std::floor(t / v_.period) * v_.period;
 }

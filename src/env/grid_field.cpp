@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -35,6 +36,30 @@ Bracket bracket(const std::vector<double>& a, double q, double step) {
 }
 
 /// The spacing of an evenly spaced axis, or 0.
+double smallestGap(const std::vector<double>& a) {
+  double g = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < a.size(); ++i) g = std::min(g, a[i] - a[i - 1]);
+  return g;
+}
+
+/// GridCurrentField::integrationStep: the smallest cell side converted to metres with the
+/// frame's local scale at its centre (grid units per metre along each grid axis).
+double cellStepMetres(const CurrentGrid& grid, const GridFrame& frame) {
+  double gx = smallestGap(grid.x), gy = smallestGap(grid.y);  // grid units
+  if (!frame.identity()) {
+    const Bounds a = frame.area();
+    const Vec2 c = (a.min + a.max) * 0.5;
+    const Vec2 g0 = frame.toGrid(c), ge = frame.toGrid(c + Vec2{1.0, 0.0}), gn = frame.toGrid(c + Vec2{0.0, 1.0});
+    // |d(grid x)/d(p)| is grid-x units per metre: a cell of gx units spans gx / that metres.
+    const double ux = std::hypot(ge.x - g0.x, gn.x - g0.x), uy = std::hypot(ge.y - g0.y, gn.y - g0.y);
+    if (!(ux > 0.0) || !(uy > 0.0) || !std::isfinite(ux) || !std::isfinite(uy)) return CurrentField::kDefaultIntegrationStep;
+    gx /= ux;
+    gy /= uy;
+  }
+  const double h = std::min(gx, gy) / 8.0;
+  return std::isfinite(h) ? std::max(CurrentField::kDefaultIntegrationStep, h) : CurrentField::kDefaultIntegrationStep;
+}
+
 double regularStep(const std::vector<double>& a) {
   if (a.size() < 2) return 0.0;
   const double step = (a.back() - a.front()) / static_cast<double>(a.size() - 1);
@@ -103,6 +128,7 @@ GridCurrentField::GridCurrentField(CurrentGrid grid, GridFrame frame) : grid_(st
   dx_ = regularStep(grid_.x);
   dy_ = regularStep(grid_.y);
   dt_ = regularStep(grid_.t);
+  step_ = cellStepMetres(grid_, frame_);
 }
 
 GridCurrentField::Sample GridCurrentField::sample(Vec2 p, double t) const {

@@ -98,7 +98,7 @@ class AStarTimePlanner final : public GlobalPlanner {
     Lattice lattice(s, h, req.t0, "planner.grid_resolution");
     const SpeedBound bound = speedBound(s, req.t0);
     SearchSpec spec;
-    spec.moves = latticeMoves(static_cast<int>(params_.time_directions), h);
+    spec.moves = latticeMoves(static_cast<int>(params_.time_directions), h, s.current->integrationStep());
     spec.cost = LegCost::Time;
     spec.heuristic_speed = bound.heuristic_speed;
     spec.budget = req.budget;

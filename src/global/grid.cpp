@@ -23,7 +23,7 @@ void checkDirections(double directions, const char* key) {
                      fmt::format("{} directions: must be a multiple of 8 in [8, 64] (8, 16, 24, 32, ... 64)", directions));
 }
 
-std::vector<LatticeMove> latticeMoves(int directions, double h) {
+std::vector<LatticeMove> latticeMoves(int directions, double h, double field_step) {
   checkDirections(directions, "directions");
   // Primitive vectors in the first octant (0 <= j <= i), by length: each gives one orbit of 8
   // (4 for the axis and the diagonal, which pair up as (1,0) + (1,1)).
@@ -55,7 +55,7 @@ std::vector<LatticeMove> latticeMoves(int directions, double h) {
     m.dj = j;
     m.length = h * std::hypot(i, j);
     m.dir = Vec2(i, j).normalized();
-    m.sublegs = std::max(1, static_cast<int>(std::ceil(m.length / kDefaultSublegLength)));
+    m.sublegs = std::max(1, static_cast<int>(std::ceil(m.length / field_step)));
     m.sublen = m.length / m.sublegs;
     moves.push_back(m);
   }

@@ -15,6 +15,7 @@
 
 #include "usvplan/core/timer.hpp"
 #include "usvplan/core/vec2.hpp"
+#include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
 
 namespace usvplan::detail {
@@ -31,8 +32,9 @@ struct LatticeMove {
 /// The `directions` shortest primitive lattice vectors (gcd(|i|,|j|) = 1), ordered by length
 /// then angle. `directions` must be a multiple of 8 (one symmetry orbit per 8): 8 = the
 /// 8-connected grid, 16 adds (2,1), 32 adds (3,1) and (3,2) (= all with max(|i|,|j|) <= 3),
-/// 64 reaches (5,2). Lengths are in metres for cell size h.
-std::vector<LatticeMove> latticeMoves(int directions, double h);
+/// 64 reaches (5,2). Lengths are in metres for cell size h; each move is timed in sub-legs of
+/// at most field_step m (the current's CurrentField::integrationStep()).
+std::vector<LatticeMove> latticeMoves(int directions, double h, double field_step = kDefaultSublegLength);
 
 /// Throws InputError unless `directions` is a multiple of 8 in [8, 64]; `key` names the parameter.
 void checkDirections(double directions, const char* key);

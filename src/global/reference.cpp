@@ -86,7 +86,7 @@ class ReferencePlanner final : public GlobalPlanner {
     Lattice lattice(*req.scenario, h, req.t0, "planner.reference_resolution");
     out.cells = static_cast<std::size_t>(lattice.cells());
     SearchSpec spec;
-    spec.moves = latticeMoves(static_cast<int>(params_.reference_directions), h);
+    spec.moves = latticeMoves(static_cast<int>(params_.reference_directions), h, req.scenario->current->integrationStep());
     spec.cost = LegCost::Time;
     spec.heuristic_speed = bound.heuristic_speed;
     spec.budget = req.budget;

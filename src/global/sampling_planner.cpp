@@ -17,6 +17,9 @@ namespace usvplan::detail {
 CurrentSpeedGrid::CurrentSpeedGrid(const Scenario& scenario, double t0, double cell, double spacing)
     : origin_(scenario.bounds.min), cell_(cell) {
   const Bounds& b = scenario.bounds;
+  if (!(cell_ > 0.0)) cell_ = std::max(20.0, std::max(b.width(), b.height()) / 256.0);
+  cell = cell_;
+  if (!(spacing > 0.0)) spacing = std::min(cell / 4.0, std::max(5.0, 2.5 * scenario.current->integrationStep()));
   nx_ = std::max(1, static_cast<int>(std::ceil(b.width() / cell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(b.height() / cell)));
   const int per = std::max(1, static_cast<int>(std::ceil(cell / spacing)));  // samples per cell side

@@ -77,9 +77,13 @@ class DistanceCost final : public LegCost {
 /// peak between samples could exceed it; the padding covers scene 1's sharpest eddy rim several
 /// times over): a low bound can only make ChooseParent or Rewire skip a leg that would have
 /// helped, never connect a wrong one. A time-varying field adds every eddy at its strongest.
+/// cell = 0 and spacing = 0 (the defaults) scale with the map: cells of max(20 m, longer side /
+/// 256) and samples every min(cell / 4, max(5 m, 2.5 x the field's integration step)) — 20 m
+/// and 5 m on the paper's 1 km scenes; on a 50 x 85 km coast 332 m and 83 m (a fixed 5 m
+/// lattice there would be 170 million samples, 1.4 GB).
 class CurrentSpeedGrid {
  public:
-  CurrentSpeedGrid(const Scenario& scenario, double t0, double cell = 20.0, double spacing = 5.0);
+  CurrentSpeedGrid(const Scenario& scenario, double t0, double cell = 0.0, double spacing = 0.0);
   /// Bound over every cell the box [lo, hi] touches (clamped to the map).
   double maxOver(Vec2 lo, Vec2 hi) const;
   double overall() const { return overall_; }

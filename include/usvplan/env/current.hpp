@@ -3,6 +3,7 @@
 // The paper's eddy (eq. 1), a Lamb–Oseen vortex, a uniform current, their sum, the
 // time-varying field of scene 3, and (grid.hpp) gridded NetCDF data.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -19,6 +20,12 @@ class CurrentField {
   virtual bool timeVarying() const { return false; }
   /// Where the field has no data (land in a gridded file). Default: data everywhere.
   virtual bool hasData(Vec2 /*p*/, double /*t*/) const { return true; }
+  /// Sub-leg length (m) with which eq. 6 is integrated along a leg (cost/sailing_time.hpp):
+  /// short against the distance over which the field changes. 2 m for the analytic fields
+  /// (eddies of tens to hundreds of metres); a gridded field says 1/8 of its cell; a field
+  /// that does not vary in space says +inf (one sub-leg per leg is exact).
+  virtual double integrationStep() const { return kDefaultIntegrationStep; }
+  static constexpr double kDefaultIntegrationStep = 2.0;  ///< m
 };
 
 /// How an eddy turns eq. 1's coefficients into a velocity; see docs/paper-notes.md.
@@ -54,6 +61,10 @@ class EddyField final : public CurrentField {
   Vec2 at(Vec2 p, double t) const override;
   const std::vector<Eddy>& eddies() const { return eddies_; }
   Vec2 uniform() const { return uniform_; }
+  /// No eddies: a uniform flow, exact in one sub-leg.
+  double integrationStep() const override {
+    return eddies_.empty() ? std::numeric_limits<double>::infinity() : kDefaultIntegrationStep;
+  }
 
  private:
   std::vector<Eddy> eddies_;
@@ -64,6 +75,7 @@ class UniformField final : public CurrentField {
  public:
   explicit UniformField(Vec2 c) : c_(c) {}
   Vec2 at(Vec2, double) const override { return c_; }
+  double integrationStep() const override { return std::numeric_limits<double>::infinity(); }  ///< exact in one
 
  private:
   Vec2 c_;
@@ -76,6 +88,7 @@ class SumField final : public CurrentField {
   Vec2 at(Vec2 p, double t) const override;
   bool timeVarying() const override;
   bool hasData(Vec2 p, double t) const override;
+  double integrationStep() const override;  ///< the finest of the parts'
 
  private:
   std::vector<std::shared_ptr<const CurrentField>> parts_;

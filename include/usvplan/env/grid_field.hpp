@@ -26,6 +26,8 @@ class GridFrame {
   GridFrame(Bounds area, std::size_t nx, std::size_t ny, std::vector<Vec2> coords, std::vector<double> angles);
 
   bool identity() const { return coords_.empty(); }
+  /// The lattice's extent in scenario metres (empty for the identity).
+  Bounds area() const { return area_; }
   Vec2 toGrid(Vec2 p) const;
   /// Angle (rad) from the scenario's x axis to the grid's x axis at p; 0 for the identity.
   double angle(Vec2 p) const;
@@ -75,6 +77,10 @@ class GridCurrentField final : public CurrentField {
   Vec2 at(Vec2 p, double t) const override;
   bool timeVarying() const override { return grid_.t.size() > 1; }
   bool hasData(Vec2 p, double t) const override;
+  /// 1/8 of the smallest cell side in metres (at the frame's centre), at least 2 m: bilinear
+  /// data is smooth within a cell, and a 70 km route in 2 m sub-legs costs the planners
+  /// ~35 000 lookups per path (docs/real-data.md).
+  double integrationStep() const override { return step_; }
 
   const CurrentGrid& grid() const { return grid_; }
   const GridFrame& frame() const { return frame_; }
@@ -92,6 +98,7 @@ class GridCurrentField final : public CurrentField {
   // Node spacing of each axis when it is regular (to 1e-9 of a step), else 0: a regular axis
   // finds its cell by division instead of a binary search.
   double dx_{0}, dy_{0}, dt_{0};
+  double step_{kDefaultIntegrationStep};
 };
 
 }  // namespace usvplan
