@@ -29,6 +29,12 @@ find_package(netCDF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+# NLopt (Debian libnlopt-dev): the derivative-free optimisers of `usvplan tune` (src/study/tune.cpp).
+# Required: scripts/install-deps.sh installs it; without it CMake stops here and says so.
+pkg_check_modules(NLOPT IMPORTED_TARGET nlopt)
+if(NOT NLOPT_FOUND)
+  message(FATAL_ERROR "NLopt not found (pkg-config nlopt): `usvplan tune` needs it. On Debian: apt-get install libnlopt-dev (or run scripts/install-deps.sh)")
+endif()
 find_path(SHAPELIB_INCLUDE_DIR shapefil.h REQUIRED)
 find_library(SHAPELIB_LIBRARY shp REQUIRED)
 find_package(Threads REQUIRED)
@@ -71,7 +77,7 @@ target_include_directories(usvplan PUBLIC
 target_include_directories(usvplan SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
 target_link_libraries(usvplan
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ ${SHAPELIB_LIBRARY}
+  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ PkgConfig::NLOPT ${SHAPELIB_LIBRARY}
           $<BUILD_INTERFACE:usvplan_options>)
 set_target_properties(usvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -11,6 +11,8 @@ PACKAGES=(
   libcli11-dev libfmt-dev libspdlog-dev
   # pictures
   libcairo2-dev
+  # derivative-free optimisers of `usvplan tune`
+  libnlopt-dev
   # real data: NetCDF currents (ncgen makes test files), Shapefiles, projections, GSHHS coast
   libnetcdf-dev netcdf-bin libshp-dev libproj-dev proj-data python-cartopy-data
   # OMPL: benchmark peer

@@ -21,11 +21,11 @@ namespace {
 /// together so that a duty to one ship excuses stand-on course-keeping towards another). The
 /// CPA, its time and the side stay the tracker's: swept between steps, not sampled.
 void judgeCompliance(std::vector<EncounterRecord>& records, const std::vector<std::vector<EncounterSample>>& samples,
-                     const Scenario& sc) {
+                     const Scenario& sc, const PlannerParams& judge) {
   std::vector<double> radii;
   for (const Ship& ship : sc.ships) radii.push_back(ship.radius);
   const std::vector<ComplianceVerdict> verdicts =
-      judgeEncounters(samples, sc.vessel.radius, radii, colregsThresholds(sc.params));
+      judgeEncounters(samples, sc.vessel.radius, radii, colregsThresholds(judge));
   for (EncounterRecord& r : records) {
     for (std::size_t i = 0; i < sc.ships.size() && i < verdicts.size(); ++i) {
       if (sc.ships[i].name != r.ship) continue;
@@ -302,7 +302,7 @@ SimResult simulate(const SimRequest& request) {
   if (request.progress) request.progress(res.sailing_time, P.sim_time_limit);
   res.collisions = static_cast<int>(res.collision_events.size());
   res.encounters = encounters.records();
-  judgeCompliance(res.encounters, encounter_samples, sc);
+  judgeCompliance(res.encounters, encounter_samples, sc, request.judge_params ? *request.judge_params : sc.params);
   res.closest_ship_distance = encounters.closestGaps();
   res.compute_time = res.global_compute_time + res.local_compute_time;
   if (res.reached_goal) res.events.push_back({res.sailing_time, "goal reached"});

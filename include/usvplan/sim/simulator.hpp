@@ -27,6 +27,10 @@ struct SimRequest {
   /// Called about once per simulated second with (t, sim_time_limit); for a progress line.
   /// Must not influence the run (it only sees the clock).
   std::function<void(double t, double t_limit)> progress;
+  /// The COLREGs thresholds the after-run compliance judge uses (colregsThresholds of these);
+  /// unset: the scenario's own. `usvplan tune` pins them to the untuned values, so a candidate
+  /// that loosens colregs_dcpa_safe cannot also loosen the judge that scores it.
+  std::optional<PlannerParams> judge_params;
 };
 
 struct TrajectorySample {

@@ -1,0 +1,150 @@
+// usvplan tune [--params K1,K2,...] [--train N] [--test M] [--seed S] [--evaluations N]
+//              [--algorithm A] [--planner P] [--local L] [--iterations N] [--jobs J] [--out DIR]
+// Tunes planner parameters on seeded random encounter scenarios with a derivative-free
+// optimiser (NLopt) and reports the tuned values next to Table 3's on a HELD-OUT set
+// (docs/parameter-studies.md).
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "usvplan/core/error.hpp"
+#include "usvplan/global/planner.hpp"
+#include "usvplan/local/planner.hpp"
+#include "usvplan/study/tune.hpp"
+
+namespace usvplan::cli {
+namespace {
+
+struct TuneCliOptions {
+  std::string params;
+  int train{8}, test{8};
+  std::uint64_t seed{1};
+  int evaluations{40};
+  std::string algorithm{"neldermead"};
+  std::string planner{"coc-rrtstar"};
+  std::string local{"proposed"};
+  std::optional<std::uint64_t> iterations;
+  int jobs{2};
+  std::string out{"out/tune"};
+};
+
+nlohmann::json evaluationJson(const study::Evaluation& e) {
+  nlohmann::json j;
+  j["objective"] = e.objective;
+  j["reached"] = e.reached;
+  j["collisions"] = e.collisions;
+  j["noncompliant"] = e.noncompliant;
+  j["encounters"] = e.encounters;
+  j["mean_time_reached"] = std::isfinite(e.mean_time_reached) ? nlohmann::json(e.mean_time_reached) : nlohmann::json(nullptr);
+  for (const auto& r : e.outcomes)
+    j["scenarios"].push_back({{"reached", r.reached}, {"sailing_time", r.sailing_time}, {"path_length", r.path_length},
+                              {"collisions", r.collisions}, {"noncompliant", r.noncompliant}, {"encounters", r.encounters},
+                              {"cost", r.cost}});
+  return j;
+}
+
+int runTuneCommand(const TuneCliOptions& c) {
+  study::TuneOptions o;
+  std::string names;
+  for (const auto& n : study::defaultTuneParamNames()) names += (names.empty() ? "" : ",") + n;
+  o.params = study::parseTuneParams(c.params.empty() ? names : c.params);
+  o.train = c.train;
+  o.test = c.test;
+  o.seed = c.seed;
+  o.evaluations = c.evaluations;
+  o.algorithm = study::parseAlgorithm(c.algorithm);
+  o.eval.planner = c.planner;
+  o.eval.local = c.local;
+  o.eval.iterations = c.iterations;
+  o.eval.jobs = c.jobs;
+  o.eval.seed = c.seed;
+  // Unknown planner names fail before any work.
+  (void)makeGlobalPlanner(c.planner, PlannerParams{});
+  (void)makeLocalPlanner(c.local, PlannerParams{});
+  if (isatty(2))
+    o.progress = [](int done, int budget, double f, double best) {
+      std::cerr << fmt::format("\rtune: {}/{} evaluations, objective {:.2f} s, best {:.2f} s   ", done, budget, f, best)
+                << std::flush;
+    };
+  const study::TuneResult r = study::runTune(o);
+  if (isatty(2)) std::cerr << '\n';
+
+  namespace fs = std::filesystem;
+  fs::create_directories(fs::path(c.out) / "scenarios");
+  std::ofstream(fs::path(c.out) / "tuned.yaml") << study::tunedYaml(r);
+  std::ofstream(fs::path(c.out) / "report.md") << study::tuneReport(r, o);
+  for (std::size_t i = 0; i < r.training_yaml.size(); ++i)
+    std::ofstream(fs::path(c.out) / "scenarios" / fmt::format("train-{:03}.yaml", i)) << r.training_yaml[i];
+  for (std::size_t i = 0; i < r.held_out_yaml.size(); ++i)
+    std::ofstream(fs::path(c.out) / "scenarios" / fmt::format("heldout-{:03}.yaml", i)) << r.held_out_yaml[i];
+  nlohmann::json j;
+  j["seed"] = c.seed;
+  j["train"] = c.train;
+  j["test"] = c.test;
+  j["algorithm"] = c.algorithm;
+  j["evaluations_budget"] = c.evaluations;
+  j["evaluations_used"] = r.search.evaluations;
+  j["planner"] = c.planner;
+  j["local"] = c.local;
+  for (std::size_t i = 0; i < r.params.size(); ++i)
+    j["params"].push_back({{"name", r.params[i].name}, {"lo", r.params[i].lo}, {"hi", r.params[i].hi},
+                           {"default", r.defaults[i]}, {"tuned", r.tuned[i]}});
+  j["train_objective_default"] = r.train_default;
+  j["train_objective_tuned"] = r.train_tuned;
+  j["heldout_default"] = evaluationJson(r.heldout_default);
+  j["heldout_tuned"] = evaluationJson(r.heldout_tuned);
+  j["history"] = r.search.history;
+  std::ofstream(fs::path(c.out) / "tune.json") << j.dump(2) << '\n';
+
+  std::cout << fmt::format("tune: seed {}, {} training / {} held-out scenarios, {} + {}, {} ({}/{} evaluations, stop: {})\n",
+                           c.seed, c.train, c.test, c.planner, c.local, c.algorithm, r.search.evaluations, c.evaluations,
+                           r.search.stop_reason);
+  std::cout << fmt::format("{:<20} {:>18} {:>12} {:>12}\n", "parameter", "box", "Table 3", "tuned");
+  for (std::size_t i = 0; i < r.params.size(); ++i)
+    std::cout << fmt::format("{:<20} {:>18} {:>12g} {:>12.4g}\n", r.params[i].name,
+                             fmt::format("[{:g}, {:g}]", r.params[i].lo, r.params[i].hi), r.defaults[i], r.tuned[i]);
+  const auto line = [&](const char* which, const study::Evaluation& e) {
+    std::cout << fmt::format("held-out {:<8} objective {:>9.2f} s   reached {}/{}   collisions {}   non-compliant {}/{}\n", which,
+                             e.objective, e.reached, e.outcomes.size(), e.collisions, e.noncompliant, e.encounters);
+  };
+  line("Table 3", r.heldout_default);
+  line("tuned", r.heldout_tuned);
+  std::cout << fmt::format("(training objective, not the result: Table 3 {:.2f} s, tuned {:.2f} s)\n", r.train_default,
+                           r.train_tuned);
+  std::cout << fmt::format("wrote {0}/tuned.yaml {0}/report.md {0}/tune.json {0}/scenarios/\n", c.out);
+  return 0;
+}
+
+}  // namespace
+
+Runner registerTune(CLI::App& app) {
+  auto opt = std::make_shared<TuneCliOptions>();
+  CLI::App* sub = app.add_subcommand("tune", "Tune planner parameters on random encounter scenarios; report on a held-out set");
+  sub->add_option("--params", opt->params,
+                  "Comma-separated parameter names (default: heading_weight,dist_weight,velocity_weight,colregs_dcpa_safe,"
+                  "colregs_tcpa_max,colregs_range,current_gain,obstacle_gain)");
+  sub->add_option("--train", opt->train, "Training scenarios")->capture_default_str()->check(CLI::Range(1, 100000));
+  sub->add_option("--test", opt->test, "Held-out scenarios")->capture_default_str()->check(CLI::Range(1, 100000));
+  sub->add_option("--seed", opt->seed, "Seed of the scenario sets and the planner runs")->capture_default_str();
+  sub->add_option("--evaluations", opt->evaluations, "Budget: objective evaluations of the optimiser (each runs every training scenario)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  sub->add_option("--algorithm", opt->algorithm, "neldermead, bobyqa, cobyla or sbplx (NLopt)")->capture_default_str();
+  sub->add_option("--planner", opt->planner, "Global planner")->capture_default_str();
+  sub->add_option("--local", opt->local, "Local planner")->capture_default_str();
+  sub->add_option("--iterations", opt->iterations, "Iteration budget of the sampling planners (default: rrt_iterations)");
+  sub->add_option("--jobs", opt->jobs, "Threads evaluating one candidate's scenarios (results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--out", opt->out, "Output folder (tuned.yaml, report.md, tune.json, scenarios/)")->capture_default_str();
+  return [opt] { return runTuneCommand(*opt); };
+}
+
+}  // namespace usvplan::cli

@@ -1,0 +1,166 @@
+#pragma once
+// Parameter tuning (`usvplan tune`, issue 11): a derivative-free optimiser (NLopt) searches a
+// normalised box of planner parameters for the values that minimise a stated objective over a
+// TRAINING set of seeded random encounter scenarios; the result is judged on a separate
+// HELD-OUT set against the paper's Table 3 values. See docs/parameter-studies.md.
+//
+// Three parts, usable on their own:
+//  * encounter scenarios: seeded random "own ship start -> goal across open water" scenarios
+//    with 0-3 islands, 1-3 ships crossing at random angles and times and optionally an eddy;
+//    the training and held-out sets come from different seed streams and are checked disjoint;
+//  * the objective: mean over scenarios of sailing time + penalties (collisions, non-compliant
+//    encounters, goal not reached), with the COLREGs judge pinned to the untuned thresholds;
+//  * minimise(): NLopt's Nelder-Mead / BOBYQA / COBYLA / Sbplx in the unit box, a fixed budget.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "usvplan/core/params.hpp"
+#include "usvplan/scenario/scenario.hpp"
+
+namespace usvplan::study {
+
+// ---------------------------------------------------------------- encounter scenarios
+
+struct EncounterGenOptions {
+  double half_size{300};        ///< m: the map is [-half_size, half_size]^2
+  int min_islands{0}, max_islands{3};
+  int min_ships{1}, max_ships{3};
+  double eddy_probability{0.5};  ///< chance of one eddy near the route
+};
+
+/// Which seed stream a scenario comes from. The streams never share a generator, and
+/// makeEncounterSets() also checks the two sets share no scenario.
+enum class ScenarioSet { Training = 0, HeldOut = 1 };
+
+/// The YAML text (format 1) of scenario `index` of `set` for `seed`: a pure function of its
+/// arguments. Its `planner:` block holds only sim_time_limit (3 x the straight-line time + 60 s).
+std::string encounterScenarioYaml(std::uint64_t seed, ScenarioSet set, int index, const EncounterGenOptions& options = {});
+/// The same scenario loaded and validated by loadScenarioFromString().
+Scenario encounterScenario(std::uint64_t seed, ScenarioSet set, int index, const EncounterGenOptions& options = {});
+
+/// What makes two scenarios the same (the YAML body without its name and description lines).
+std::string scenarioFingerprint(const std::string& yaml);
+
+struct EncounterSets {
+  std::vector<Scenario> training, held_out;
+  std::vector<std::string> training_yaml, held_out_yaml;
+};
+/// `train` training and `test` held-out scenarios for `seed`. Throws std::logic_error if a
+/// held-out scenario repeats a training one (never expected: different seed streams).
+EncounterSets makeEncounterSets(std::uint64_t seed, int train, int test, const EncounterGenOptions& options = {});
+/// Indices (i, j) of training[i] == held_out[j] by fingerprint; empty when disjoint.
+std::vector<std::pair<std::size_t, std::size_t>> sharedScenarios(const std::vector<std::string>& training_yaml,
+                                                                 const std::vector<std::string>& held_out_yaml);
+
+// ---------------------------------------------------------------- objective
+
+struct ObjectiveWeights {
+  double collision{1000};     ///< s added per collision
+  double noncompliant{100};   ///< s added per non-compliant encounter
+  double not_reached{2000};   ///< s added when the goal is not reached (its time counts as sim_time_limit)
+};
+
+struct ScenarioOutcome {
+  bool reached{false};
+  double sailing_time{0};  ///< s; the time limit when the goal was not reached
+  double path_length{0};
+  int collisions{0};
+  int noncompliant{0};
+  int encounters{0};
+  double cost{0};          ///< sailing_time + the weighted penalties
+};
+
+struct Evaluation {
+  double objective{0};  ///< mean cost over the scenarios
+  std::vector<ScenarioOutcome> outcomes;
+  int reached{0}, collisions{0}, noncompliant{0}, encounters{0};
+  double mean_time_reached{0};  ///< mean sailing time over the runs that reached the goal (NaN if none)
+};
+
+struct EvalOptions {
+  std::string planner{"coc-rrtstar"};
+  std::string local{"proposed"};
+  std::optional<std::uint64_t> iterations;  ///< global planner budget; default the planner's own
+  std::uint64_t seed{1};                    ///< planner seed of scenario i is derived from (seed, i)
+  int jobs{2};                              ///< threads; results are combined in index order
+  ObjectiveWeights weights;
+};
+
+/// A parameter assignment: names from parameterTable() and values.
+using Assignment = std::vector<std::pair<std::string, double>>;
+
+/// Simulates every scenario with `assignment` applied over its planner parameters and returns
+/// the objective. The compliance judge uses each scenario's own (untuned) thresholds. The
+/// result does not depend on `jobs`.
+Evaluation evaluate(const std::vector<Scenario>& scenarios, const Assignment& assignment, const EvalOptions& options);
+
+// ---------------------------------------------------------------- optimiser
+
+enum class Algorithm { NelderMead, Bobyqa, Cobyla, Sbplx };
+/// "neldermead", "bobyqa", "cobyla", "sbplx"; throws InputError naming --algorithm.
+Algorithm parseAlgorithm(const std::string& name);
+const char* algorithmName(Algorithm a);
+
+struct MinimiseResult {
+  std::vector<double> x;               ///< best point found (in the box's coordinates)
+  double f{0};
+  int evaluations{0};
+  std::vector<double> history;         ///< f of every evaluation, in order
+  std::string stop_reason;
+};
+
+/// Minimises f over the box [lo, hi] from x0 with at most max_evaluations calls, working in
+/// unit coordinates (each dimension mapped to [0, 1]); initial step `step` of the unit box.
+/// Deterministic. An exception thrown by f stops the search and is rethrown.
+MinimiseResult minimise(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& x0,
+                        const std::vector<double>& lo, const std::vector<double>& hi, int max_evaluations,
+                        Algorithm algorithm = Algorithm::NelderMead, double step = 0.25);
+
+// ---------------------------------------------------------------- tune
+
+struct TuneParam {
+  std::string name;
+  double lo{0}, hi{0};   ///< the search box (within parameterTable()'s range)
+  double start{0};       ///< Table 3 / PlannerParams default
+};
+/// The default set: DWA weights, COLREGs margins, COC-RRT* gains, with their documented boxes.
+std::vector<std::string> defaultTuneParamNames();
+/// The search box of one parameter: the documented box for the default set, else the
+/// parameter's own range capped to [default/4, default*4] (or [0, 1] for a zero default).
+/// Throws InputError naming --params for an unknown name.
+TuneParam tuneParam(const std::string& name);
+/// Parses "a,b,c" (throws InputError naming --params on unknown or repeated names).
+std::vector<TuneParam> parseTuneParams(const std::string& list);
+
+struct TuneOptions {
+  std::vector<TuneParam> params;
+  int train{8}, test{8};
+  std::uint64_t seed{1};
+  int evaluations{40};
+  Algorithm algorithm{Algorithm::NelderMead};
+  EvalOptions eval;
+  EncounterGenOptions gen;
+  /// After each evaluation: (done, budget, its training objective, best so far).
+  std::function<void(int done, int budget, double f, double best)> progress;
+};
+
+struct TuneResult {
+  std::vector<TuneParam> params;
+  std::vector<double> defaults, tuned;
+  MinimiseResult search;               ///< on the training set
+  double train_default{0}, train_tuned{0};
+  Evaluation heldout_default, heldout_tuned;  ///< the reported result
+  std::vector<std::string> training_yaml, held_out_yaml;
+};
+
+TuneResult runTune(const TuneOptions& options);
+
+/// `planner:` block with the tuned values (and a comment header): paste into a scenario.
+std::string tunedYaml(const TuneResult& r);
+/// A Markdown report: settings, tuned vs Table 3, held-out objective for both, per-scenario table.
+std::string tuneReport(const TuneResult& r, const TuneOptions& o);
+
+}  // namespace usvplan::study

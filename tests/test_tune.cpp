@@ -1,0 +1,262 @@
+// usvplan tune: the optimiser finds known optima, the scenario sets are disjoint and seeded,
+// evaluation does not depend on the thread count, and a tiny tune writes a loadable planner block.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "usvplan/core/error.hpp"
+#include "usvplan/io/scenario_loader.hpp"
+#include "usvplan/study/tune.hpp"
+
+using namespace usvplan;
+using namespace usvplan::study;
+
+namespace {
+
+// Small, quick scenarios for the end-to-end tests: a 200 m map (a route of about 140 m, 14 s),
+// one ship, at most one island.
+EncounterGenOptions smallGen() {
+  EncounterGenOptions g;
+  g.half_size = 100;
+  g.min_islands = 0;
+  g.max_islands = 1;
+  g.min_ships = 1;
+  g.max_ships = 1;
+  return g;
+}
+
+EvalOptions quickEval(int jobs) {
+  EvalOptions e;
+  e.iterations = 200;
+  e.jobs = jobs;
+  e.seed = 7;
+  return e;
+}
+
+}  // namespace
+
+TEST(TuneOptimiser, FindsTheMinimumOfAShiftedQuadratic) {
+  const std::vector<double> c{0.3, -1.2, 2.5};
+  int calls = 0;
+  const auto f = [&](const std::vector<double>& x) {
+    ++calls;
+    double s = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) s += (i + 1.0) * (x[i] - c[i]) * (x[i] - c[i]);
+    return 5.0 + s;
+  };
+  for (Algorithm a : {Algorithm::NelderMead, Algorithm::Bobyqa, Algorithm::Cobyla, Algorithm::Sbplx}) {
+    calls = 0;
+    const MinimiseResult r = minimise(f, {0, 0, 0}, {-5, -5, -5}, {5, 5, 5}, 800, a);
+    SCOPED_TRACE(algorithmName(a));
+    ASSERT_EQ(r.x.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(r.x[i], c[i], 1e-3);
+    EXPECT_NEAR(r.f, 5.0, 1e-5);
+    EXPECT_EQ(r.evaluations, calls);
+    EXPECT_EQ(static_cast<int>(r.history.size()), calls);
+    EXPECT_LE(calls, 800);
+    EXPECT_DOUBLE_EQ(*std::min_element(r.history.begin(), r.history.end()), r.f);
+  }
+}
+
+TEST(TuneOptimiser, FindsTheRosenbrockValley) {
+  const auto rosen = [](const std::vector<double>& x) {
+    return 100.0 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]) + (1.0 - x[0]) * (1.0 - x[0]);
+  };
+  for (Algorithm a : {Algorithm::NelderMead, Algorithm::Bobyqa}) {
+    SCOPED_TRACE(algorithmName(a));
+    const MinimiseResult r = minimise(rosen, {-1.2, 1.0}, {-2, -2}, {2, 3}, 2000, a);
+    EXPECT_NEAR(r.x[0], 1.0, 1e-2);
+    EXPECT_NEAR(r.x[1], 1.0, 2e-2);
+    EXPECT_LT(r.f, 1e-4);
+  }
+}
+
+TEST(TuneOptimiser, KeepsTheBudgetTheBoxAndDeterminism) {
+  // The optimum (3, 3) is outside the box [0, 1]^2: the answer is the corner, in at most 25 calls.
+  int calls = 0;
+  const auto f = [&](const std::vector<double>& x) {
+    ++calls;
+    EXPECT_GE(x[0], 0.0);
+    EXPECT_LE(x[0], 1.0);
+    EXPECT_GE(x[1], 0.0);
+    EXPECT_LE(x[1], 1.0);
+    return (x[0] - 3) * (x[0] - 3) + (x[1] - 3) * (x[1] - 3);
+  };
+  const MinimiseResult a = minimise(f, {0.5, 0.5}, {0, 0}, {1, 1}, 25);
+  EXPECT_LE(calls, 25);
+  EXPECT_EQ(a.evaluations, calls);
+  EXPECT_NEAR(a.x[0], 1.0, 0.05);
+  EXPECT_NEAR(a.x[1], 1.0, 0.05);
+  const MinimiseResult b = minimise(f, {0.5, 0.5}, {0, 0}, {1, 1}, 25);
+  EXPECT_EQ(a.history, b.history);
+  EXPECT_EQ(a.x, b.x);
+}
+
+TEST(TuneOptimiser, RethrowsTheObjectivesErrorAndRefusesBadBoxes) {
+  int calls = 0;
+  const auto f = [&](const std::vector<double>&) -> double {
+    if (++calls == 3) throw std::runtime_error("boom");
+    return static_cast<double>(calls);
+  };
+  EXPECT_THROW(minimise(f, {0.5}, {0}, {1}, 50), std::runtime_error);
+  EXPECT_EQ(calls, 3);
+  const auto g = [](const std::vector<double>&) { return 0.0; };
+  EXPECT_THROW(minimise(g, {2.0}, {0}, {1}, 10), std::invalid_argument);
+  EXPECT_THROW(minimise(g, {0.0}, {1}, {1}, 10), std::invalid_argument);
+  EXPECT_THROW(parseAlgorithm("simplex"), InputError);
+}
+
+TEST(TuneScenarios, TrainingAndHeldOutSetsNeverShareAScenario) {
+  for (std::uint64_t seed : {1u, 2u, 99u}) {
+    const EncounterSets s = makeEncounterSets(seed, 25, 25);
+    ASSERT_EQ(s.training.size(), 25u);
+    ASSERT_EQ(s.held_out.size(), 25u);
+    EXPECT_TRUE(sharedScenarios(s.training_yaml, s.held_out_yaml).empty());
+    // Nor does any set repeat itself.
+    std::set<std::string> all;
+    for (const auto& y : s.training_yaml) all.insert(scenarioFingerprint(y));
+    for (const auto& y : s.held_out_yaml) all.insert(scenarioFingerprint(y));
+    EXPECT_EQ(all.size(), 50u);
+  }
+  // The check itself sees a repeat (names differ, contents equal).
+  const std::string a = encounterScenarioYaml(5, ScenarioSet::Training, 3);
+  std::string renamed = a;
+  renamed.replace(renamed.find("name: "), std::string("name: tune-train-5-3").size(), "name: copy");
+  const auto shared = sharedScenarios({encounterScenarioYaml(5, ScenarioSet::Training, 0), a}, {renamed});
+  ASSERT_EQ(shared.size(), 1u);
+  EXPECT_EQ(shared[0].first, 1u);
+  EXPECT_EQ(shared[0].second, 0u);
+}
+
+TEST(TuneScenarios, AreDeterministicBySeedAndVaried) {
+  EXPECT_EQ(encounterScenarioYaml(3, ScenarioSet::HeldOut, 4), encounterScenarioYaml(3, ScenarioSet::HeldOut, 4));
+  EXPECT_NE(scenarioFingerprint(encounterScenarioYaml(3, ScenarioSet::HeldOut, 4)),
+            scenarioFingerprint(encounterScenarioYaml(4, ScenarioSet::HeldOut, 4)));
+  int with_eddy = 0, with_islands = 0;
+  std::set<std::size_t> ship_counts;
+  for (int i = 0; i < 40; ++i) {
+    const Scenario s = encounterScenario(11, ScenarioSet::Training, i);
+    EXPECT_GE(s.ships.size(), 1u);
+    EXPECT_LE(s.ships.size(), 3u);
+    EXPECT_LE(s.islands.size(), 3u);
+    ship_counts.insert(s.ships.size());
+    with_islands += s.islands.size() > 0 ? 1 : 0;
+    with_eddy += s.current->at(s.start.position * 0.5 + s.goal.position * 0.5, 0.0).norm() > 0.0 ? 1 : 0;
+    EXPECT_TRUE(s.placementProblem(s.start.position).empty());
+    EXPECT_TRUE(s.placementProblem(s.goal.position).empty());
+    EXPECT_GT(s.params.sim_time_limit, (s.goal.position - s.start.position).norm() / s.vessel.speed);
+  }
+  EXPECT_EQ(ship_counts.size(), 3u);
+  EXPECT_GT(with_eddy, 5);
+  EXPECT_LT(with_eddy, 35);
+  EXPECT_GT(with_islands, 10);
+}
+
+TEST(TuneParams, DefaultSetHasBoxesAroundTable3AndBadNamesAreRefused) {
+  const auto names = defaultTuneParamNames();
+  for (const auto& n : names) {
+    const TuneParam p = tuneParam(n);
+    const ParamInfo* info = findParameter(n);
+    ASSERT_NE(info, nullptr) << n;
+    EXPECT_LT(p.lo, p.start) << n;
+    EXPECT_GT(p.hi, p.start) << n;
+    EXPECT_GE(p.lo, info->min) << n;
+    EXPECT_LE(p.hi, info->max) << n;
+    EXPECT_DOUBLE_EQ(p.start, PlannerParams{}.*(info->member)) << n;
+  }
+  EXPECT_THROW(parseTuneParams("heading_weight,nope"), InputError);
+  EXPECT_THROW(parseTuneParams("heading_weight,heading_weight"), InputError);
+  EXPECT_THROW(parseTuneParams(""), InputError);
+  EXPECT_EQ(parseTuneParams("dwa_horizon,current_gain").size(), 2u);
+}
+
+TEST(TuneEvaluate, SameResultForOneAndTwoThreads) {
+  const EncounterSets sets = makeEncounterSets(21, 3, 1, smallGen());
+  const Assignment a{{"heading_weight", 0.12}, {"current_gain", 0.9}};
+  const Evaluation one = evaluate(sets.training, a, quickEval(1));
+  const Evaluation two = evaluate(sets.training, a, quickEval(2));
+  ASSERT_EQ(one.outcomes.size(), 3u);
+  EXPECT_EQ(one.objective, two.objective);  // bit for bit
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(one.outcomes[i].cost, two.outcomes[i].cost);
+    EXPECT_EQ(one.outcomes[i].collisions, two.outcomes[i].collisions);
+    // The cost is the stated objective of that run.
+    const ScenarioOutcome& o = one.outcomes[i];
+    EXPECT_DOUBLE_EQ(o.cost, o.sailing_time + 1000.0 * o.collisions + 100.0 * o.noncompliant + (o.reached ? 0.0 : 2000.0));
+  }
+  double mean = 0;
+  for (const auto& o : one.outcomes) mean += o.cost;
+  EXPECT_DOUBLE_EQ(one.objective, mean / 3.0);
+  EXPECT_THROW(evaluate(sets.training, {{"no_such", 1.0}}, quickEval(2)), InputError);
+}
+
+TEST(TuneEndToEnd, SameSeedSameResultForOneAndTwoJobs) {
+  TuneOptions o;
+  o.params = parseTuneParams("dist_weight,obstacle_gain");
+  o.train = 2;
+  o.test = 1;
+  o.seed = 9;
+  o.evaluations = 4;
+  o.gen = smallGen();
+  o.eval = quickEval(2);
+  const TuneResult r2 = runTune(o);
+  o.eval.jobs = 1;
+  const TuneResult r1 = runTune(o);
+  EXPECT_EQ(r1.tuned, r2.tuned);
+  EXPECT_EQ(r1.search.history, r2.search.history);
+  EXPECT_EQ(r1.heldout_tuned.objective, r2.heldout_tuned.objective);
+  EXPECT_EQ(r1.heldout_default.objective, r2.heldout_default.objective);
+  EXPECT_EQ(tunedYaml(r1), tunedYaml(r2));
+}
+
+TEST(TuneEndToEnd, TinyTuneWritesALoadablePlannerBlock) {
+  TuneOptions o;
+  o.params = parseTuneParams("heading_weight,current_gain");
+  o.train = 2;
+  o.test = 1;
+  o.seed = 4;
+  o.evaluations = 10;
+  o.gen = smallGen();
+  o.eval = quickEval(2);
+  int progress_calls = 0;
+  o.progress = [&](int done, int budget, double, double) {
+    ++progress_calls;
+    EXPECT_LE(done, budget);
+  };
+  const TuneResult r2 = runTune(o);
+  ASSERT_EQ(r2.tuned.size(), 2u);
+  EXPECT_LE(r2.search.evaluations, 10);
+  EXPECT_EQ(progress_calls, r2.search.evaluations);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_GE(r2.tuned[i], r2.params[i].lo);
+    EXPECT_LE(r2.tuned[i], r2.params[i].hi);
+  }
+  EXPECT_DOUBLE_EQ(r2.defaults[0], 0.08);
+  EXPECT_DOUBLE_EQ(r2.defaults[1], 1.2);
+  // The tuned point is the best training evaluation, never worse than the default (which the
+  // search evaluates first).
+  EXPECT_DOUBLE_EQ(r2.train_tuned, *std::min_element(r2.search.history.begin(), r2.search.history.end()));
+  EXPECT_LE(r2.train_tuned, r2.train_default);
+  EXPECT_DOUBLE_EQ(r2.train_default, r2.search.history.front());
+  ASSERT_EQ(r2.heldout_default.outcomes.size(), 1u);
+  EXPECT_TRUE(sharedScenarios(r2.training_yaml, r2.held_out_yaml).empty());
+
+  // tuned.yaml's planner block, pasted into a scenario, loads and sets exactly the tuned values.
+  const std::string block = tunedYaml(r2);
+  std::ifstream in(std::string(USVPLAN_SOURCE_DIR) + "/scenarios/scene2-ships.yaml");
+  std::stringstream scene;
+  scene << in.rdbuf();
+  std::string text = scene.str();
+  text = text.substr(0, text.find("\nplanner:") + 1) + block;
+  const Scenario s = loadScenarioFromString(text, USVPLAN_SOURCE_DIR "/scenarios", "merged.yaml");
+  EXPECT_EQ(s.params.heading_weight, r2.tuned[0]);
+  EXPECT_EQ(s.params.current_gain, r2.tuned[1]);
+  EXPECT_EQ(s.params.dist_weight, PlannerParams{}.dist_weight);
+
+  const std::string report = tuneReport(r2, o);
+  EXPECT_NE(report.find("held-out"), std::string::npos);
+  EXPECT_NE(report.find("heading_weight"), std::string::npos);
+}
