@@ -9,6 +9,8 @@
 
 #include "usvplan/core/error.hpp"
 #include "usvplan/io/scenario_loader.hpp"
+#include "usvplan/sim/simulator.hpp"
+#include "usvplan/study/sweep.hpp"
 #include "usvplan/study/tune.hpp"
 
 using namespace usvplan;
@@ -17,7 +19,7 @@ using namespace usvplan::study;
 namespace {
 
 // Small, quick scenarios for the end-to-end tests: a 200 m map (a route of about 140 m, 14 s),
-// one ship, at most one island.
+// one ship, at most one island, and a time limit of 2 x 14 s + 10 s.
 EncounterGenOptions smallGen() {
   EncounterGenOptions g;
   g.half_size = 100;
@@ -25,6 +27,8 @@ EncounterGenOptions smallGen() {
   g.max_islands = 1;
   g.min_ships = 1;
   g.max_ships = 1;
+  g.time_limit_factor = 2.0;
+  g.time_limit_margin = 10.0;
   return g;
 }
 
@@ -259,4 +263,29 @@ TEST(TuneEndToEnd, TinyTuneWritesALoadablePlannerBlock) {
   const std::string report = tuneReport(r2, o);
   EXPECT_NE(report.find("held-out"), std::string::npos);
   EXPECT_NE(report.find("heading_weight"), std::string::npos);
+}
+
+TEST(TuneObjective, TheComplianceJudgeIsPinnedToTheUntunedThresholds) {
+  // Plain DWA ignores the COLREGs parameters, so all three runs sail the same track; only the
+  // judge's thresholds differ. A candidate that shrinks colregs_range to 0 (no ship is ever
+  // classified) must not be judged by that.
+  const Scenario base = loadScenario(USVPLAN_SOURCE_DIR "/scenarios/encounters/crossing-giveway.yaml");
+  const Scenario loose = study::withParameter(base, "planner.colregs_range", 0.0);
+  SimRequest req;
+  req.global_planner = "astar";
+  req.local_planner = "dwa";
+  req.scenario = &base;
+  const SimResult a = simulate(req);
+  req.scenario = &loose;
+  const SimResult b = simulate(req);
+  req.judge_params = base.params;
+  const SimResult c = simulate(req);
+  ASSERT_EQ(a.encounters.size(), 1u);
+  ASSERT_EQ(c.encounters.size(), 1u);
+  EXPECT_FALSE(a.encounters[0].compliant) << a.encounters[0].reason;
+  EXPECT_EQ(a.sailing_time, b.sailing_time);  // the same track
+  EXPECT_TRUE(b.encounters[0].compliant);     // the loosened judge lets it pass...
+  EXPECT_EQ(c.encounters[0].compliant, a.encounters[0].compliant);  // ...the pinned one does not
+  EXPECT_EQ(c.encounters[0].type, a.encounters[0].type);
+  EXPECT_EQ(c.encounters[0].reason, a.encounters[0].reason);
 }

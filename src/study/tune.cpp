@@ -38,7 +38,7 @@ std::string point(Vec2 p) { return fmt::format("[{:.2f}, {:.2f}]", p.x, p.y); }
 
 std::string encounterScenarioYaml(std::uint64_t seed, ScenarioSet set, int index, const EncounterGenOptions& o) {
   if (index < 0) throw std::invalid_argument("encounterScenarioYaml: negative index");
-  if (!(o.half_size > 50.0) || o.min_islands < 0 || o.max_islands < o.min_islands || o.min_ships < 0 ||
+  if (!(o.half_size > 50.0) || !(o.time_limit_factor >= 1.0) || !(o.time_limit_margin >= 0.0) || o.min_islands < 0 || o.max_islands < o.min_islands || o.min_ships < 0 ||
       o.max_ships < o.min_ships)
     throw std::invalid_argument("encounterScenarioYaml: bad EncounterGenOptions");
   // One generator per (set, index): the training and held-out streams never share a draw.
@@ -119,7 +119,7 @@ std::string encounterScenarioYaml(std::uint64_t seed, ScenarioSet set, int index
   if (!statics.empty()) y += fmt::format("obstacles:\n  inflation: {:.1f}\n  static:\n", kInflation) + statics;
 
   if (!ship_lines.empty()) y += "ships:\n" + ship_lines;
-  y += fmt::format("planner:\n  sim_time_limit: {:.0f}\n", 3.0 * t_route + 60.0);
+  y += fmt::format("planner:\n  sim_time_limit: {:.0f}\n", o.time_limit_factor * t_route + o.time_limit_margin);
   return y;
 }
 

@@ -29,6 +29,8 @@ struct EncounterGenOptions {
   int min_islands{0}, max_islands{3};
   int min_ships{1}, max_ships{3};
   double eddy_probability{0.5};  ///< chance of one eddy near the route
+  /// planner.sim_time_limit = factor x the straight-line time at service speed + margin
+  double time_limit_factor{3.0}, time_limit_margin{60.0};
 };
 
 /// Which seed stream a scenario comes from. The streams never share a generator, and
@@ -36,7 +38,7 @@ struct EncounterGenOptions {
 enum class ScenarioSet { Training = 0, HeldOut = 1 };
 
 /// The YAML text (format 1) of scenario `index` of `set` for `seed`: a pure function of its
-/// arguments. Its `planner:` block holds only sim_time_limit (3 x the straight-line time + 60 s).
+/// arguments. Its `planner:` block holds only sim_time_limit (see EncounterGenOptions).
 std::string encounterScenarioYaml(std::uint64_t seed, ScenarioSet set, int index, const EncounterGenOptions& options = {});
 /// The same scenario loaded and validated by loadScenarioFromString().
 Scenario encounterScenario(std::uint64_t seed, ScenarioSet set, int index, const EncounterGenOptions& options = {});
