@@ -19,7 +19,7 @@ using namespace usvplan::study;
 namespace {
 
 // Small, quick scenarios for the end-to-end tests: a 200 m map (a route of about 140 m, 14 s),
-// one ship, at most one island, and a time limit of 2 x 14 s + 10 s.
+// one ship, at most one island, and a time limit of 1.5 x 14 s + 5 s.
 EncounterGenOptions smallGen() {
   EncounterGenOptions g;
   g.half_size = 100;
@@ -27,11 +27,12 @@ EncounterGenOptions smallGen() {
   g.max_islands = 1;
   g.min_ships = 1;
   g.max_ships = 1;
-  g.time_limit_factor = 2.0;
-  g.time_limit_margin = 10.0;
+  g.time_limit_factor = 1.5;
+  g.time_limit_margin = 5.0;
   return g;
 }
 
+// Sanitizer builds run these ~25x slower: keep the planners' budgets small.
 EvalOptions quickEval(int jobs) {
   EvalOptions e;
   e.iterations = 200;
