@@ -265,6 +265,26 @@ TEST(SimScene2, ProposedIsCompliantAndPlainDwaIsNot) {
   for (const EncounterRecord& e : n.encounters) EXPECT_FALSE(e.compliant) << e.ship;
 }
 
+// A goal abeam, closer than the turning circle allows a direct approach: the DWA planners used
+// to orbit it at the turning radius until the time limit (the heading critic scored the bearing
+// from each rollout's end). The arrival score (closest approach of the rollout) brings them in.
+TEST(SimLoop, DwaPlannersDoNotOrbitAGoalAbeam) {
+  for (const Vec2 goal : {Vec2{40, 30}, Vec2{0, 35}, Vec2{-20, 20}}) {
+    Scenario s = openWater();
+    s.goal = {goal, 10.0};
+    s.params.sim_time_limit = 120;
+    for (const char* local : {"dwa", "dwa-colregs", "dwa-dstar", "proposed"}) {
+      SimRequest req;
+      req.scenario = &s;
+      req.global_path = straightTrack(s);
+      req.local_planner = local;
+      const SimResult r = simulate(req);
+      EXPECT_TRUE(r.reached_goal) << local << " to (" << goal.x << ", " << goal.y << "): " << r.message;
+      EXPECT_LT(r.sailing_time, 30.0) << local;
+    }
+  }
+}
+
 TEST(SimLoop, UnknownPlannersAreBadInput) {
   const Scenario s = openWater();
   SimRequest req;

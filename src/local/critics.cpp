@@ -27,9 +27,20 @@ void HeadingCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   const Vec2 los = ctx.lookahead - ctx.own.position;
   const double l = los.norm();
   target_ = l > 1e-9 ? ctx.own.position + los * ((l + reach) / l) : ctx.lookahead;
+  goal_ = ctx.goal;
+  goal_tolerance_ = ctx.scenario != nullptr ? ctx.scenario->goal.tolerance : 0.0;
+  arrival_scale_ = reach + goal_tolerance_;
+  arriving_ = !use_course_ && arrival_scale_ > 0.0 && distance(ctx.own.position, goal_) <= arrival_scale_;
 }
 
 double HeadingCritic::score(const Candidate& c) const {
+  if (arriving_) {
+    double closest = distance(c.states.front().position, goal_);
+    for (std::size_t k = 1; k < c.states.size(); ++k)
+      closest = std::min(closest, pointSegmentDistance(goal_, c.states[k - 1].position, c.states[k].position));
+    if (closest <= goal_tolerance_) return kPi;
+    return kPi * std::max(0.0, 1.0 - closest / arrival_scale_);
+  }
   const VesselState& e = c.end();
   const bool moving = e.u >= kMinCourseSpeed && c.end_ground_velocity.norm() >= kMinCourseSpeed;
   const double course = moving ? c.end_ground_velocity.angle() : e.heading;

@@ -38,6 +38,10 @@ class Critic {
 /// lookahead point pushed along the line of sight by the rollouts' reach, so a rollout longer
 /// than the lookahead distance is not scored as overshooting it. With a course hint (COLREGs)
 /// the score is pi - |angle between the end course and the hinted course|.
+/// Arrival: once the goal disc is within the rollouts' reach (and no COLREGs course is hinted),
+/// the score is pi x (1 - closest approach of the rollout to the goal / (reach + tolerance)),
+/// pi for every rollout that enters the disc. Scoring the end's bearing there lets a vessel whose
+/// turning circle does not fit around the goal orbit it for ever at the turning radius.
 class HeadingCritic final : public Critic {
  public:
   explicit HeadingCritic(double weight) : weight_(weight) {}
@@ -51,6 +55,9 @@ class HeadingCritic final : public Critic {
   Vec2 target_;
   bool use_course_{false};
   double course_{0};
+  bool arriving_{false};
+  Vec2 goal_;
+  double goal_tolerance_{0}, arrival_scale_{1};
 };
 
 /// V of eq. 16: the commanded surge speed.
