@@ -36,7 +36,8 @@ planner:               # the paper's parameters are for a 1 km map; this one is 
   reference_resolution: 250
   dwa_horizon: 40
   dwa_rollout_dt: 1.0
-  dwa_dist_cap: 1500
+  dwa_dist_cap: 300    # m: with 1500 the dist critic (beta 0.3 > alpha 0.08) turns the ship back
+                       # from an overtaken AIS ship for hours (docs/real-data.md)
   colregs_range: 4000
   colregs_tcpa_max: 600
   colregs_dcpa_safe: 800

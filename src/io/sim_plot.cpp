@@ -65,15 +65,22 @@ const Ship* findShip(const Scenario& s, const std::string& name) {
 
 namespace {
 
-constexpr double kTickPeriod = 10.0;   // s between time ticks on every track
-constexpr double kLabelPeriod = 30.0;  // s between labelled ticks
+/// s between time ticks on every track: 10 s on the paper's ~2 min runs, else the first of
+/// 10, 20, 30, 60 s, 2, 5, 10, 15, 30 min, 1, 2, 3, 6, 12 h giving at most 15 ticks (a 4 h coast run
+/// ticked every 10 s is a smear of labels). Every third tick is labelled.
+double tickPeriod(double t_end) {
+  for (double p : {10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0, 900.0, 1800.0, 3600.0, 7200.0, 10800.0, 21600.0, 43200.0})
+    if (t_end / p <= 15.0) return p;
+  return 86400.0;
+}
 constexpr int kSogLevels = 48;         // colour steps of the own track (runs of one colour share a path)
 
 void drawTicks(Canvas& canvas, const std::function<std::optional<Vec2>(double)>& at, double t_end,
                const Rgba& colour, bool label_left) {
   const MapLayout& L = canvas.layout();
   const double fs = std::max(12.0, L.options().font_size * 0.8);
-  for (double t = kTickPeriod; t <= t_end + 1e-9; t += kTickPeriod) {
+  const double period = tickPeriod(t_end), label_period = 3.0 * period;
+  for (double t = period; t <= t_end + 1e-9; t += period) {
     const auto p = at(t);
     const auto q = at(std::min(t + 0.5, t_end));
     const auto r = at(std::max(t - 0.5, 0.0));
@@ -84,7 +91,7 @@ void drawTicks(Canvas& canvas, const std::function<std::optional<Vec2>(double)>&
     dir = dir.normalized();
     const Vec2 n = dir.perp();
     canvas.polylinePx({pp - n * 6, pp + n * 6}, Stroke{colour, 2.0, {}, false});
-    const bool labelled = std::fmod(t + 1e-6, kLabelPeriod) < 1e-3;
+    const bool labelled = std::fmod(t + 1e-6, label_period) < 1e-3;
     if (labelled) {
       const Vec2 side = label_left ? n * -1.0 : n;
       const Vec2 at_px = pp + side * 16 + Vec2{0, fs * 0.35};
@@ -229,9 +236,9 @@ void drawRun(Canvas& canvas, const Scenario& s, const SimResult& r) {
   legend.heading("Run");
   legend.lineEntry(Stroke{{0.05, 0.15, 0.55, 0.55}, 2.5, {10, 6}}, fmt::format("global path (global: {})", r.global_planner),
                    r.global_paths.size() > 1 ? fmt::format("fainter: {} replans", r.global_paths.size() - 1) : std::string{});
-  legend.lineEntry(Stroke{plasma(0.6), 3.5}, fmt::format("own track (local: {}), ticks every {} s", r.local_planner, formatNumber(kTickPeriod, 0)));
+  legend.lineEntry(Stroke{plasma(0.6), 3.5}, fmt::format("own track (local: {}), ticks every {} s", r.local_planner, formatNumber(tickPeriod(t_end), 0)));
   legend.colourBar("own speed over ground (m/s)", sog_top, plasma, 1.0);
-  legend.lineEntry(Stroke{palette::kShip, 2.5}, "threat ship track, ticks every 10 s", "hull at the end of the run");
+  legend.lineEntry(Stroke{palette::kShip, 2.5}, fmt::format("threat ship track, ticks every {} s", formatNumber(tickPeriod(t_end), 0)), "hull at the end of the run");
   legend.lineEntry(Stroke{palette::kCpa, 1.5, {4, 3}}, "closest point of approach (CPA)");
   legend.markerEntry("collision", [](Canvas& c, Vec2 p) {
     c.circlePx(p, 9, palette::kCollision.withAlpha(0.2), Stroke{palette::kCollision, 2.0});
