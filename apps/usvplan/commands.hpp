@@ -16,5 +16,6 @@ Runner registerSimulate(CLI::App& app);
 Runner registerBench(CLI::App& app);
 Runner registerVessel(CLI::App& app);
 Runner registerSweep(CLI::App& app);
+Runner registerRobust(CLI::App& app);
 
 }  // namespace usvplan::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(&usvplan::cli::registerBench);
   add(&usvplan::cli::registerVessel);
   add(&usvplan::cli::registerSweep);
+  add(&usvplan::cli::registerRobust);
 
   try {
     app.parse(argc, argv);
