@@ -204,32 +204,67 @@ bool ObstacleMap::segmentFree(Vec2 a, Vec2 b) const {
   return true;
 }
 
+// Nearest-first queries ask the R-tree for k boxes at a time, k growing 8-fold until the
+// answer is settled. Asking for all n boxes at once (k = n) makes Boost's incremental query
+// visit and sort every box on each call, O(n log n): with 1e5 islands each query took ~10 ms.
+namespace {
+constexpr unsigned kFirstNearest = 16;
+}
+
 NearestOutline ObstacleMap::nearest(Vec2 p) const {
   NearestOutline best{std::numeric_limits<double>::infinity(), {}, -1, false};
   if (polygons_.empty()) return best;
-  for (auto it = index_->tree.qbegin(bgi::nearest(bp(p), static_cast<unsigned>(polygons_.size())));
-       it != index_->tree.qend(); ++it) {
-    if (bg::distance(bp(p), it->first) > best.distance) break;  // boxes come nearest first
-    const Polygon& poly = polygons_[static_cast<std::size_t>(it->second)];
-    const OutlinePoint q = nearestOnOutline(poly, p);
-    const bool in = coveredBy(poly, p);
-    if (in) return {0.0, q.point, it->second, true};
-    if (q.distance < best.distance) best = {q.distance, q.point, it->second, false};
+  const auto n = static_cast<unsigned>(polygons_.size());
+  for (unsigned k = std::min(n, kFirstNearest);; k = k > n / 8 ? n : 8 * k) {
+    // The answer is the minimum over every polygon whose box is within the best distance
+    // found, whatever order the boxes come in: the outline nearest to p (ties: the smaller
+    // index), or the smallest-index polygon that contains p.
+    best = {std::numeric_limits<double>::infinity(), {}, -1, false};
+    int inside = -1;
+    unsigned seen = 0;
+    bool settled = false;
+    for (auto it = index_->tree.qbegin(bgi::nearest(bp(p), k)); it != index_->tree.qend(); ++it, ++seen) {
+      const double box = bg::distance(bp(p), it->first);
+      if (inside >= 0 ? box > 0.0 : box > best.distance) {  // boxes come nearest first
+        settled = true;
+        break;
+      }
+      const Polygon& poly = polygons_[static_cast<std::size_t>(it->second)];
+      if (coveredBy(poly, p)) {
+        if (inside < 0 || it->second < inside) inside = it->second;
+        continue;
+      }
+      if (inside >= 0) continue;
+      const OutlinePoint q = nearestOnOutline(poly, p);
+      if (q.distance < best.distance || (q.distance == best.distance && it->second < best.index))
+        best = {q.distance, q.point, it->second, false};
+    }
+    if (settled || seen < k || k == n) {
+      if (inside >= 0)
+        return {0.0, nearestOnOutline(polygons_[static_cast<std::size_t>(inside)], p).point, inside, true};
+      return best;
+    }
   }
-  return best;
 }
 
 double ObstacleMap::segmentClearance(Vec2 a, Vec2 b) const {
   double best = std::numeric_limits<double>::infinity();
   if (polygons_.empty()) return best;
   const BSegment seg(bp(a), bp(b));
-  for (auto it = index_->tree.qbegin(bgi::nearest(seg, static_cast<unsigned>(polygons_.size())));
-       it != index_->tree.qend(); ++it) {
-    if (bg::distance(seg, it->first) > best) break;
-    best = std::min(best, segmentPolygonDistance(polygons_[static_cast<std::size_t>(it->second)], a, b));
-    if (best == 0.0) break;
+  const auto n = static_cast<unsigned>(polygons_.size());
+  for (unsigned k = std::min(n, kFirstNearest);; k = k > n / 8 ? n : 8 * k) {
+    unsigned seen = 0;
+    bool settled = false;
+    for (auto it = index_->tree.qbegin(bgi::nearest(seg, k)); it != index_->tree.qend(); ++it, ++seen) {
+      if (bg::distance(seg, it->first) > best) {
+        settled = true;
+        break;
+      }
+      best = std::min(best, segmentPolygonDistance(polygons_[static_cast<std::size_t>(it->second)], a, b));
+      if (best == 0.0) return best;
+    }
+    if (settled || seen < k || k == n) return best;
   }
-  return best;
 }
 
 std::vector<int> ObstacleMap::within(Vec2 a, Vec2 b, double radius) const {
