@@ -15,11 +15,16 @@ namespace usvplan::detail {
 // Parts
 
 CurrentSpeedGrid::CurrentSpeedGrid(const Scenario& scenario, double t0, double cell, double spacing)
-    : origin_(scenario.bounds.min), cell_(cell) {
+    : origin_(scenario.bounds.min) {
   const Bounds& b = scenario.bounds;
+  // A large map gets larger cells, so that the table and its samples stay bounded (a 10^7 m map
+  // at 20 m cells would be 2.5e11 cells): at most kMaxCells cells, kMaxSamplesPerSide per side.
+  cell = std::max(cell, std::sqrt(b.width() * b.height() / kMaxCells));
+  cell = std::max({cell, b.width() / kMaxCellsPerSide, b.height() / kMaxCellsPerSide});
+  cell_ = cell;
   nx_ = std::max(1, static_cast<int>(std::ceil(b.width() / cell)));
   ny_ = std::max(1, static_cast<int>(std::ceil(b.height() / cell)));
-  const int per = std::max(1, static_cast<int>(std::ceil(cell / spacing)));  // samples per cell side
+  const int per = std::clamp(static_cast<int>(std::ceil(cell / spacing)), 1, kMaxSamplesPerSide);  // samples per cell side
   const double h = cell / per;
   // One lattice of samples, shared by neighbouring cells along their common edges.
   const int sx = nx_ * per + 1, sy = ny_ * per + 1;
@@ -141,7 +146,7 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
   const LegCost& cost = *parts.cost;
   const std::uint64_t max_iterations = request.budget.iterations.value_or(
       static_cast<std::uint64_t>(std::llround(params_.rrt_iterations)));
-  const std::size_t max_nodes = request.budget.max_nodes.value_or(std::numeric_limits<std::size_t>::max());
+  const std::size_t max_nodes = request.budget.max_nodes.value_or(kDefaultMaxNodes);
   const double step = params_.step, range = params_.sampling_range;
   const double gamma = params_.rrtstar_gamma > 0.0 ? params_.rrtstar_gamma : rrtStarGamma(scenario);
 

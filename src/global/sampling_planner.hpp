@@ -79,6 +79,11 @@ class DistanceCost final : public LegCost {
 /// helped, never connect a wrong one. A time-varying field adds every eddy at its strongest.
 class CurrentSpeedGrid {
  public:
+  /// Memory bounds: a map larger than kMaxCells cells of `cell` m gets larger cells, and a cell
+  /// is sampled at most kMaxSamplesPerSide times per side (so at most ~4e6 samples).
+  static constexpr double kMaxCells = 2.5e5;
+  static constexpr double kMaxCellsPerSide = 1.0e5;
+  static constexpr int kMaxSamplesPerSide = 4;
   CurrentSpeedGrid(const Scenario& scenario, double t0, double cell = 20.0, double spacing = 5.0);
   /// Bound over every cell the box [lo, hi] touches (clamped to the map).
   double maxOver(Vec2 lo, Vec2 hi) const;
