@@ -315,7 +315,7 @@ PlanResult OmplPlanner::plan(const PlanRequest& request, Rng& rng) {
   const std::uint64_t max_iterations =
       request.budget.iterations.value_or(deadline_only ? UINT64_MAX : static_cast<std::uint64_t>(params_.rrt_iterations));
   const double time_limit = request.budget.time_limit.value_or(kInfinity);
-  const std::size_t max_nodes = request.budget.max_nodes.value_or(SIZE_MAX);
+  const std::size_t max_nodes = request.budget.max_nodes.value_or(kDefaultMaxNodes);
   const double cpu0 = threadCpuSeconds();
 
   ob::PlannerPtr planner;
@@ -351,13 +351,16 @@ PlanResult OmplPlanner::plan(const PlanRequest& request, Rng& rng) {
   planner->setup();
 
   std::string stopped_by = "iterations";
+  std::uint64_t size_checks = 0;
   const ob::PlannerTerminationCondition ptc([&] {
     if (iterations() >= max_iterations) return true;
     if (time_limit < kInfinity && threadCpuSeconds() - cpu0 >= time_limit) {
       stopped_by = "time limit reached";
       return true;
     }
-    if (max_nodes != SIZE_MAX && tree_size() >= max_nodes) {
+    // BIT*'s count is a string property built on each call: read it every 64th call only.
+    const bool look = kind_ != Kind::BitStar || (++size_checks & 63u) == 0;
+    if (look && tree_size() >= max_nodes) {
       stopped_by = "node limit reached";
       return true;
     }

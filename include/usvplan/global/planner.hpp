@@ -17,10 +17,14 @@ namespace usvplan {
 
 /// Any-time budget. With several limits the first reached ends the search; the best path so
 /// far is returned. A default-constructed budget means "the planner's documented default".
+/// Tree and lattice planners stop at this many nodes when the budget sets no max_nodes: a
+/// memory bound (~100 B a node) for a huge --iterations without --time-limit.
+inline constexpr std::size_t kDefaultMaxNodes = 2'000'000;
+
 struct PlanBudget {
   std::optional<std::uint64_t> iterations;  ///< iterations / expansions
   std::optional<double> time_limit;         ///< s of CPU time
-  std::optional<std::size_t> max_nodes;     ///< tree / open-set size cap (memory bound)
+  std::optional<std::size_t> max_nodes;     ///< tree / open-set size cap (memory bound); default kDefaultMaxNodes for tree planners
 };
 
 struct PlanRequest {
