@@ -132,6 +132,17 @@ SimResult simulate(const SimRequest& request) {
   if (!(P.sim_time_limit >= 0.0 && std::isfinite(P.sim_time_limit)))
     throw InputError(sc.file.string(), "planner.sim_time_limit", "must be a finite number >= 0");
 
+  const double n_steps = std::ceil(P.sim_time_limit * P.control_rate - 1e-9);
+  if (n_steps > kMaxSimSteps)
+    throw InputError(sc.file.string(), "planner.sim_time_limit",
+                     fmt::format("{} s at control_rate {} Hz is {:.0f} control steps; at most {:.0f} are allowed",
+                                 P.sim_time_limit, P.control_rate, n_steps, kMaxSimSteps));
+  if (static_cast<double>(sc.ships.size()) * n_steps > kMaxShipSteps)
+    throw InputError(sc.file.string(), "ships",
+                     fmt::format("{} ships over {:.0f} control steps is {:.3g} ship-steps; at most {:.0f} are allowed "
+                                 "(fewer ships, e.g. ais.max_ships, or a shorter planner.sim_time_limit)",
+                                 sc.ships.size(), n_steps, static_cast<double>(sc.ships.size()) * n_steps, kMaxShipSteps));
+
   auto global = makeGlobalPlanner(request.global_planner, P);
   auto local = makeLocalPlanner(request.local_planner, P);
   auto model = makeVesselModel(sc.vessel);

@@ -83,6 +83,12 @@ struct SimResult {
   std::string message;
 };
 
+/// Limits of one run (docs/reliability.md), refused with InputError before anything is
+/// allocated: the trajectory holds one sample per control step (sim_time_limit x control_rate),
+/// and the COLREGs judge keeps one sample per ship per step.
+inline constexpr double kMaxSimSteps = 1.0e7;
+inline constexpr double kMaxShipSteps = 1.0e7;
+
 /// Runs one simulation. Throws InputError for unknown planner names; an unreachable goal ends
 /// with reached_goal = false and a message.
 SimResult simulate(const SimRequest& request);
