@@ -45,6 +45,7 @@ struct PlanOptions {
   std::string svg, png;
   bool gap{false};
   bool tree{false};
+  bool no_timings{false};
 };
 
 /// "x,y" in metres; anything else is bad input naming the option.
@@ -185,7 +186,9 @@ int runPlan(const PlanOptions& o) {
 
   json records = json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
-    json j = planResultToJson(results[i]);
+    PlanJsonOptions jo;
+    jo.timings = !o.no_timings;
+    json j = planResultToJson(results[i], jo);
     j["seed"] = o.seed;
     j["scenario"] = scenario.name;
     j["scenario_file"] = o.scenario;
@@ -236,6 +239,8 @@ Runner registerPlan(CLI::App& app) {
   sub->add_option("--json", opt->json, "Write the result as JSON to F ('-': to stdout, instead of the summary)");
   sub->add_flag("--gap", opt->gap, "Add optimality_gap = sailing_time / reference sailing time - 1 (reference cached in out/.cache/)");
   sub->add_flag("--tree", opt->tree, "Record the sampling planners' tree edges (JSON \"tree\", pictures)");
+  sub->add_flag("--no-timings", opt->no_timings,
+                "Leave compute_time out of the JSON: the same seed then gives byte-identical output");
   sub->add_option("--svg", opt->svg, "Draw the plans into an SVG picture");
   sub->add_option("--png", opt->png, "Draw the plans into a PNG picture");
   return [opt]() { return runPlan(*opt); };

@@ -35,6 +35,7 @@ struct SimulateOptions {
   std::optional<std::uint64_t> iterations;
   std::string start, goal;
   std::string json, csv, svg, png, html;
+  bool no_timings{false};
 };
 
 /// "x,y" in metres; anything else is bad input naming the option.
@@ -110,7 +111,9 @@ int run(const SimulateOptions& o) {
   const SimResult result = simulate(req);
   if (progress) std::cerr << "\r\33[2K" << std::flush;
 
-  if (!o.json.empty()) writeText(o.json, "--json", simResultToJson(result, &scenario).dump(2) + "\n");
+  SimJsonOptions jo;
+  jo.timings = !o.no_timings;
+  if (!o.json.empty()) writeText(o.json, "--json", simResultToJson(result, &scenario, jo).dump(2) + "\n");
   if (!o.csv.empty()) {
     std::ostringstream csv;
     writeTrajectoryCsv(result, csv);
@@ -137,6 +140,8 @@ Runner registerSimulate(CLI::App& app) {
   sub->add_option("--start", opts->start, "start position x,y in metres (replaces the scenario's)");
   sub->add_option("--goal", opts->goal, "goal position x,y in metres (replaces the scenario's)");
   sub->add_option("--json", opts->json, "write the result as JSON to F (- for stdout)");
+  sub->add_flag("--no-timings", opts->no_timings,
+                "leave the CPU-time fields out of the JSON: the same seed then gives byte-identical output");
   sub->add_option("--csv", opts->csv, "write the trajectory t,x,y,heading,u,r as CSV to F (- for stdout)");
   sub->add_option("--svg", opts->svg, "draw the run as SVG");
   sub->add_option("--png", opts->png, "draw the run as PNG");
