@@ -86,17 +86,39 @@ class SeededRealVectorSampler final : public ob::RealVectorStateSampler {
   }
 };
 
+/// Bounds the informed rejection sampling. BIT*'s batch generation (ImplicitGraph::updateSamples)
+/// loops without consulting the termination condition, so a rejection sampler that keeps failing
+/// (an informed shell that holds almost no state) kept it there for ever: --time-limit could not
+/// stop it (found by `usvplan robust`). Once the CPU deadline or the draw cap is passed, the
+/// samplers return plain uniform states (valid samples, just not informed ones), BIT* finishes its
+/// batch and the termination condition ends the solve.
+struct SamplingBudget {
+  double cpu_deadline{kInfinity};  ///< threadCpuSeconds() value
+  std::uint64_t max_draws{50'000'000};
+  std::uint64_t draws{0};
+  bool spent{false};
+  bool draw() {
+    if (spent) return true;
+    ++draws;
+    if (draws > max_draws || ((draws & 1023u) == 0 && cpu_deadline < kInfinity && threadCpuSeconds() > cpu_deadline))
+      spent = true;
+    return spent;
+  }
+};
+
 /// Rejection sampling of the informed set (heuristic solution cost below the best so far), as
 /// OMPL's RejectionInfSampler but drawing from a seeded sampler. The direct ellipse sampler
 /// only suits path length; rejection works for any admissible heuristic, ours included.
 class SeededRejectionSampler final : public ob::InformedSampler {
  public:
-  SeededRejectionSampler(const ob::ProblemDefinitionPtr& pdef, unsigned int max_calls)
-      : ob::InformedSampler(pdef, max_calls), base_(space_->allocStateSampler()) {}
+  SeededRejectionSampler(const ob::ProblemDefinitionPtr& pdef, unsigned int max_calls,
+                         std::shared_ptr<SamplingBudget> budget)
+      : ob::InformedSampler(pdef, max_calls), base_(space_->allocStateSampler()), budget_(std::move(budget)) {}
 
   bool sampleUniform(ob::State* state, const ob::Cost& max_cost) override {
     for (unsigned int i = 0; i < numIters_; ++i) {
       base_->sampleUniform(state);
+      if (budget_->draw()) return true;
       if (opt_->isCostBetterThan(heuristicSolnCost(state), max_cost)) return true;
     }
     return false;
@@ -104,6 +126,7 @@ class SeededRejectionSampler final : public ob::InformedSampler {
   bool sampleUniform(ob::State* state, const ob::Cost& min_cost, const ob::Cost& max_cost) override {
     for (unsigned int i = 0; i < numIters_; ++i) {
       base_->sampleUniform(state);
+      if (budget_->draw()) return true;
       const ob::Cost h = heuristicSolnCost(state);
       if (opt_->isCostBetterThan(h, max_cost) && !opt_->isCostBetterThan(h, min_cost)) return true;
     }
@@ -115,6 +138,7 @@ class SeededRejectionSampler final : public ob::InformedSampler {
 
  private:
   ob::StateSamplerPtr base_;
+  std::shared_ptr<SamplingBudget> budget_;
 };
 
 class ScenarioValidity final : public ob::StateValidityChecker {
@@ -166,9 +190,10 @@ class SegmentValidator final : public ob::MotionValidator {
 /// Eq. 6 sailing time, in the direction of travel.
 class SailingTimeObjective final : public ob::OptimizationObjective {
  public:
-  SailingTimeObjective(const ob::SpaceInformationPtr& si, const Scenario& s, double t0, double top_speed)
+  SailingTimeObjective(const ob::SpaceInformationPtr& si, const Scenario& s, double t0, double top_speed,
+                       std::shared_ptr<SamplingBudget> budget)
       : ob::OptimizationObjective(si), field_(*s.current), speed_(s.vessel.speed), t0_(t0),
-        inv_top_speed_(1.0 / top_speed) {
+        inv_top_speed_(1.0 / top_speed), budget_(std::move(budget)) {
     description_ = "sailing time (eq. 6)";
     setCostToGoHeuristic([this](const ob::State* state, const ob::Goal* goal) {
       const auto* region = goal->as<ob::GoalRegion>();
@@ -187,12 +212,13 @@ class SailingTimeObjective final : public ob::OptimizationObjective {
   }
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& pdef,
                                                    unsigned int max_calls) const override {
-    return std::make_shared<SeededRejectionSampler>(pdef, max_calls);
+    return std::make_shared<SeededRejectionSampler>(pdef, max_calls, budget_);
   }
 
  private:
   const CurrentField& field_;
   double speed_, t0_, inv_top_speed_;
+  std::shared_ptr<SamplingBudget> budget_;
 };
 
 /// RRTstar with its goal-bias RNG seeded and its tree size visible.
@@ -225,7 +251,8 @@ struct OmplProblem {
 };
 
 /// The space, validity checker, motion validator, objective and goal of a request.
-OmplProblem makeProblem(const Scenario& s, const PlanRequest& request, const std::shared_ptr<SeedSource>& seeds) {
+OmplProblem makeProblem(const Scenario& s, const PlanRequest& request, const std::shared_ptr<SeedSource>& seeds,
+                        std::shared_ptr<SamplingBudget> budget = std::make_shared<SamplingBudget>()) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, s.bounds.min.x);
@@ -259,7 +286,7 @@ OmplProblem makeProblem(const Scenario& s, const PlanRequest& request, const std
   // solution. A nanometre is "the goal point" for any vessel.
   goal->setThreshold(1e-9);
   pdef->setGoal(goal);
-  pdef->setOptimizationObjective(std::make_shared<SailingTimeObjective>(si, s, request.t0, top_speed));
+  pdef->setOptimizationObjective(std::make_shared<SailingTimeObjective>(si, s, request.t0, top_speed, std::move(budget)));
   return {si, pdef, top_speed};
 }
 
@@ -305,7 +332,9 @@ PlanResult OmplPlanner::plan(const PlanRequest& request, Rng& rng) {
   }
 
   auto seeds = std::make_shared<SeedSource>(rng.next());
-  const OmplProblem problem = makeProblem(s, request, seeds);
+  auto sampling = std::make_shared<SamplingBudget>();
+  if (request.budget.time_limit) sampling->cpu_deadline = threadCpuSeconds() + *request.budget.time_limit;
+  const OmplProblem problem = makeProblem(s, request, seeds, sampling);
   const auto& si = problem.si;
   const auto& pdef = problem.pdef;
   const double top_speed = problem.top_speed;
