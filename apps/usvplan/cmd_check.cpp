@@ -209,7 +209,10 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
     out << "          clear of the inflated islands\n";
   } else {
     std::string list;
-    for (int i : l.blocking_islands) list += (list.empty() ? "" : ", ") + std::to_string(i);
+    constexpr std::size_t kShown = 20;  // 1e5 islands on the line would make a 600 kB line
+    for (std::size_t k = 0; k < l.blocking_islands.size() && k < kShown; ++k)
+      list += (list.empty() ? "" : ", ") + std::to_string(l.blocking_islands[k]);
+    if (l.blocking_islands.size() > kShown) list += fmt::format(" and {} more", l.blocking_islands.size() - kShown);
     out << fmt::format("          blocked by inflated island{} {}\n", l.blocking_islands.size() > 1 ? "s" : "", list);
   }
   for (const std::string& n : s.notes) out << "note      " << n << '\n';
