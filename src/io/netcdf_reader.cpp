@@ -3,6 +3,7 @@
 #include <netcdf.h>
 
 #include <algorithm>
+#include <fstream>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -20,11 +21,105 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// netCDF-C trusts the counts in a classic (CDF-1/2/5) header: a 616-byte file declaring a
+/// 2^31-byte name made NC3_open allocate 2 GB (found by fuzz_netcdf). This walks the header first
+/// and returns why a declared name, list or attribute cannot fit in the file ("" when all fit,
+/// or when the file is not classic: HDF5 files are left to netCDF-C).
+std::string classicHeaderProblem(const std::filesystem::path& path) {
+  // The header only: at most the first 64 MiB (a real header is a few kilobytes); the counts are
+  // judged against the whole file's size.
+  std::error_code ec;
+  const std::uint64_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::string h(static_cast<std::size_t>(std::min<std::uint64_t>(file_size, 64u << 20)), '\0');
+  in.read(h.data(), static_cast<std::streamsize>(h.size()));
+  if (h.size() < 4 || h.compare(0, 3, "CDF") != 0) return {};
+  const int version = static_cast<unsigned char>(h[3]);
+  if (version != 1 && version != 2 && version != 5) return {};
+  const bool wide = version == 5;  // 8-byte counts
+  std::size_t pos = 4;
+  bool truncated = false;
+  auto uint = [&](bool eight) -> std::uint64_t {
+    const std::size_t n = eight ? 8 : 4;
+    if (pos + n > h.size()) {
+      truncated = true;
+      return 0;
+    }
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < n; ++i) v = (v << 8) | static_cast<unsigned char>(h[pos + i]);
+    pos += n;
+    return v;
+  };
+  auto fits = [&](std::uint64_t count, std::uint64_t each) {
+    const std::uint64_t left = file_size - std::min<std::uint64_t>(pos, file_size);
+    return each == 0 || count <= left / each;
+  };
+  std::string problem;
+  auto fail = [&](const std::string& what, std::uint64_t count) {
+    if (problem.empty())
+      problem = fmt::format("its header declares {} of {} bytes/items in a file of {} bytes", what, count, file_size);
+    return false;
+  };
+  auto name = [&]() {
+    const std::uint64_t n = uint(wide);
+    if (!fits(n, 1)) return fail("a name", n);
+    pos += (n + 3) / 4 * 4;
+    return !truncated;
+  };
+  auto typeSize = [](std::uint64_t t) -> std::uint64_t {
+    switch (t) {
+      case 1: case 2: case 7: return 1;
+      case 3: case 8: return 2;
+      case 4: case 5: case 9: return 4;
+      case 6: case 10: case 11: return 8;
+      default: return 0;
+    }
+  };
+  auto attributes = [&]() {
+    const std::uint64_t tag = uint(false), n = uint(wide);
+    if (tag == 0) return !truncated;
+    if (!fits(n, 12)) return fail("an attribute list", n);
+    for (std::uint64_t i = 0; i < n && !truncated; ++i) {
+      if (!name()) return false;
+      const std::uint64_t size = typeSize(uint(false)), count = uint(wide);
+      if (size == 0) return false;  // not ours to judge: netCDF-C refuses it
+      if (!fits(count, size)) return fail("attribute values", count);
+      pos += (count * size + 3) / 4 * 4;
+    }
+    return !truncated;
+  };
+  (void)uint(wide);  // numrecs
+  const std::uint64_t dim_tag = uint(false), dims = uint(wide);
+  if (dim_tag != 0 && !fits(dims, 8)) return fail("a dimension list", dims), problem;
+  for (std::uint64_t i = 0; dim_tag != 0 && i < dims && !truncated; ++i) {
+    if (!name()) return problem;
+    (void)uint(wide);
+  }
+  if (!attributes()) return problem;
+  const std::uint64_t var_tag = uint(false), vars = uint(wide);
+  if (var_tag != 0 && !fits(vars, 16)) return fail("a variable list", vars), problem;
+  for (std::uint64_t i = 0; var_tag != 0 && i < vars && !truncated; ++i) {
+    if (!name()) return problem;
+    const std::uint64_t nd = uint(wide);
+    if (!fits(nd, wide ? 8 : 4)) return fail("a variable's dimension list", nd), problem;
+    pos += nd * (wide ? 8 : 4);
+    if (!attributes()) return problem;
+    (void)uint(false);
+    (void)uint(wide);
+    (void)uint(version != 1);
+  }
+  return problem;
+}
+
 /// One open file; every failure becomes an InputError naming it.
 class NcFile {
  public:
   explicit NcFile(const std::filesystem::path& path) : name_(path.string()) {
     if (!std::filesystem::exists(path)) fail("", "file not found");
+    if (std::filesystem::is_regular_file(path))
+      if (const std::string problem = classicHeaderProblem(path); !problem.empty())
+        fail("", "is not a valid NetCDF file: " + problem);
     const int status = nc_open(name_.c_str(), NC_NOWRITE, &id_);
     if (status != NC_NOERR) fail("", fmt::format("cannot open as NetCDF: {}", nc_strerror(status)));
   }
