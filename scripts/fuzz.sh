@@ -13,6 +13,8 @@ CC=clang CXX=clang++ cmake -S . -B $BUILD -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUS
   -DUSVPLAN_BUILD_TESTS=OFF -DUSVPLAN_BUILD_BENCH=OFF -DUSVPLAN_WITH_PYTHON=OFF -DUSVPLAN_WITH_OMPL=OFF >/dev/null
 targets=$(cd fuzz && ls fuzz_*.cpp | sed 's/\.cpp$//')
 cmake --build $BUILD -j2 --target $targets
+# Leaks inside libhdf5 (netCDF-4 files) are HDF5's, not ours: fuzz/lsan-suppressions.txt.
+export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan-suppressions.txt:print_suppressions=0"
 status=0
 for t in $targets; do
   name=${t#fuzz_}
