@@ -260,7 +260,12 @@ Ring densify(const Ring& r, double step) {
   for (std::size_t i = 0; i < r.size(); ++i) {
     const Vec2 a = r[i], b = r[(i + 1) % r.size()];
     out.push_back(a);
-    const int n = static_cast<int>(std::ceil(distance(a, b) / step));
+    // At most kMaxDensify points per edge: a clipped ring is inside the window, so a longer
+    // edge only comes from a degenerate input (found by fuzz_shapefile: an edge asking for
+    // ~1e12 points hung the reader).
+    constexpr double kMaxDensify = 10000;
+    const double want = std::ceil(distance(a, b) / step);
+    const int n = std::isfinite(want) ? static_cast<int>(std::min(want, kMaxDensify)) : 1;
     for (int k = 1; k < n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
   }
   return out;
