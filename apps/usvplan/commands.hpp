@@ -17,5 +17,6 @@ Runner registerBench(CLI::App& app);
 Runner registerVessel(CLI::App& app);
 Runner registerSweep(CLI::App& app);
 Runner registerTune(CLI::App& app);
+Runner registerRobust(CLI::App& app);
 
 }  // namespace usvplan::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   add(&usvplan::cli::registerVessel);
   add(&usvplan::cli::registerSweep);
   add(&usvplan::cli::registerTune);
+  add(&usvplan::cli::registerRobust);
 
   try {
     app.parse(argc, argv);

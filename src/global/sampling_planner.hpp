@@ -83,6 +83,11 @@ class DistanceCost final : public LegCost {
 /// lattice there would be 170 million samples, 1.4 GB).
 class CurrentSpeedGrid {
  public:
+  /// Memory bounds: a map larger than kMaxCells cells of `cell` m gets larger cells, and a cell
+  /// is sampled at most kMaxSamplesPerSide times per side (so at most ~4e6 samples).
+  static constexpr double kMaxCells = 2.5e5;
+  static constexpr double kMaxCellsPerSide = 1.0e5;
+  static constexpr int kMaxSamplesPerSide = 4;
   CurrentSpeedGrid(const Scenario& scenario, double t0, double cell = 0.0, double spacing = 0.0);
   /// Bound over every cell the box [lo, hi] touches (clamped to the map).
   double maxOver(Vec2 lo, Vec2 hi) const;
