@@ -52,16 +52,6 @@ std::vector<std::uint8_t> deriveShx(const std::uint8_t* shp, std::size_t size) {
   return shx;
 }
 
-void checkLand(const usvplan::Coastline& c, const usvplan::Bounds& b) {
-  const double eps = 1e-6 * (b.width() + b.height());
-  for (const usvplan::Polygon& poly : c.land) {
-    if (poly.size() < 3) std::abort();
-    for (const usvplan::Vec2& v : poly)
-      if (!v.finite() || v.x < b.min.x - eps || v.x > b.max.x + eps || v.y < b.min.y - eps || v.y > b.max.y + eps)
-        std::abort();
-  }
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -92,7 +82,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (flags & 4u) o.units = usvplan::CoordinateUnits::Metres;
   try {
     const usvplan::LocalProjection proj(usvplan::GeoOrigin{59.9, 10.6});
-    checkLand(usvplan::readCoastline(shp_file.path(), area, proj, o), area);
+    usvplan::fuzz::checkLand(usvplan::readCoastline(shp_file.path(), area, proj, o), area);
   } catch (const usvplan::InputError&) {
   }
   return 0;

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "usvplan/io/coastline_reader.hpp"
+
 namespace usvplan::fuzz {
 
 /// The per-process scratch folder (created on first use, removed at exit).
@@ -53,6 +55,18 @@ class TempFile {
 inline std::string uniqueStem(const char* prefix) {
   static std::uint64_t n = 0;
   return std::string(prefix) + "-" + std::to_string(++n);
+}
+
+/// The coastline readers' contract on any input they accept: land polygons of >= 3 finite
+/// vertices inside the bounds (to rounding). Aborts (a fuzzer finding) otherwise.
+inline void checkLand(const Coastline& c, const Bounds& b) {
+  const double eps = 1e-6 * (b.width() + b.height());
+  for (const Polygon& poly : c.land) {
+    if (poly.size() < 3) std::abort();
+    for (const Vec2& v : poly)
+      if (!v.finite() || v.x < b.min.x - eps || v.x > b.max.x + eps || v.y < b.min.y - eps || v.y > b.max.y + eps)
+        std::abort();
+  }
 }
 
 }  // namespace usvplan::fuzz
