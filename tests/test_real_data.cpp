@@ -403,6 +403,15 @@ TEST(NetcdfReader, RefusesANonMonotonicAxis) {
   EXPECT_NE(e.find("latitude: latitude axis is not monotonic: value [2] = 59.9"), std::string::npos) << e;
 }
 
+TEST(NetcdfReader, RefusesAClassicHeaderCutShortBeforeNetcdfCSeesIt) {
+  // Found by fuzz_netcdf: the header's last attribute runs past the end of the 346-byte file;
+  // netCDF-C then took a name length from beyond it and asked for 3.2 GB.
+  const fs::path nc = fs::path(USVPLAN_SOURCE_DIR) / "tests/data/fuzz-regressions/netcdf/oom-truncated-header-3gb.nc";
+  const std::string why = refusal([&] { readNetcdfCurrent(nc, {}, std::nullopt, kArea); });
+  EXPECT_NE(why.find("runs past the end of the file"), std::string::npos) << why;
+  EXPECT_NE(why.find("oom-truncated-header-3gb.nc"), std::string::npos) << why;
+}
+
 TEST(NetcdfReader, RefusesLatLonWithoutOriginAndGridsElsewhere) {
   const fs::path nc = ncgen(scratch(), "latlon", slurp(kData / "currents_latlon.cdl"));
   EXPECT_NE(refusal([&] { readNetcdfCurrent(nc, {}, std::nullopt, kArea); }).find("needs origin"), std::string::npos);

@@ -61,13 +61,25 @@ std::string classicHeaderProblem(const std::filesystem::path& path) {
       problem = fmt::format("its header declares {} of {} bytes/items in a file of {} bytes", what, count, file_size);
     return false;
   };
+  // A header that runs past the end of the file is refused too: netCDF-C then reads counts from
+  // beyond it and once asked for 3.2 GB (fuzz_netcdf, tests/data/fuzz-regressions/netcdf/oom-truncated-header-3gb.nc).
+  auto finish = [&]() -> std::string {
+    if (problem.empty() && truncated && h.size() == file_size)
+      problem = fmt::format("its header runs past the end of the file ({} bytes)", file_size);
+    return problem;
+  };
   auto name = [&]() {
     const std::uint64_t n = uint(wide);
     if (!fits(n, 1)) return fail("a name", n);
     pos += (n + 3) / 4 * 4;
     return !truncated;
   };
-  auto typeSize = [](std::uint64_t t) -> std::uint64_t {
+  // External types of the format: 1..6 in CDF-1/2, 1..11 in CDF-5. Anything else is refused
+  // here: netCDF-C 4.9 gives it element size 0 and NC_check_vlen divides by it (SIGFPE, found
+  // by fuzz_netcdf: a CDF-1 variable of type 12).
+  const std::uint64_t max_type = version == 5 ? 11 : 6;
+  auto typeSize = [max_type](std::uint64_t t) -> std::uint64_t {
+    if (t > max_type) return 0;
     switch (t) {
       case 1: case 2: case 7: return 1;
       case 3: case 8: return 2;
@@ -82,8 +94,8 @@ std::string classicHeaderProblem(const std::filesystem::path& path) {
     if (!fits(n, 12)) return fail("an attribute list", n);
     for (std::uint64_t i = 0; i < n && !truncated; ++i) {
       if (!name()) return false;
-      const std::uint64_t size = typeSize(uint(false)), count = uint(wide);
-      if (size == 0) return false;  // not ours to judge: netCDF-C refuses it
+      const std::uint64_t type = uint(false), size = typeSize(type), count = uint(wide);
+      if (size == 0) return truncated ? false : fail("an attribute of unknown type", type);
       if (!fits(count, size)) return fail("attribute values", count);
       pos += (count * size + 3) / 4 * 4;
     }
@@ -92,24 +104,32 @@ std::string classicHeaderProblem(const std::filesystem::path& path) {
   (void)uint(wide);  // numrecs
   const std::uint64_t dim_tag = uint(false), dims = uint(wide);
   if (dim_tag != 0 && !fits(dims, 8)) return fail("a dimension list", dims), problem;
+  std::vector<std::uint64_t> dim_length;
   for (std::uint64_t i = 0; dim_tag != 0 && i < dims && !truncated; ++i) {
-    if (!name()) return problem;
-    (void)uint(wide);
+    if (!name()) return finish();
+    dim_length.push_back(uint(wide));
   }
-  if (!attributes()) return problem;
+  if (!attributes()) return finish();
   const std::uint64_t var_tag = uint(false), vars = uint(wide);
   if (var_tag != 0 && !fits(vars, 16)) return fail("a variable list", vars), problem;
   for (std::uint64_t i = 0; var_tag != 0 && i < vars && !truncated; ++i) {
-    if (!name()) return problem;
+    if (!name()) return finish();
     const std::uint64_t nd = uint(wide);
     if (!fits(nd, wide ? 8 : 4)) return fail("a variable's dimension list", nd), problem;
-    pos += nd * (wide ? 8 : 4);
-    if (!attributes()) return problem;
-    (void)uint(false);
+    // The unlimited (length-0) dimension may only come first: netCDF-C 4.9's NC_check_vlen
+    // divides by the product of the later lengths (SIGFPE, found by fuzz_netcdf).
+    for (std::uint64_t k = 0; k < nd && !truncated; ++k) {
+      const std::uint64_t id = uint(wide);
+      if (k > 0 && id < dim_length.size() && dim_length[id] == 0)
+        return fail("the unlimited dimension after the first of a variable's dimensions, at position", k), problem;
+    }
+    if (!attributes()) return finish();
+    if (const std::uint64_t type = uint(false); !truncated && typeSize(type) == 0)
+      return fail("a variable of unknown type", type), problem;
     (void)uint(wide);
     (void)uint(version != 1);
   }
-  return problem;
+  return finish();
 }
 
 /// One open file; every failure becomes an InputError naming it.
