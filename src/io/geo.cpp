@@ -238,6 +238,9 @@ std::optional<UtcSeconds> parseUtcTime(const std::string& raw) {
 }
 
 std::string formatUtcTime(UtcSeconds t) {
+  // Beyond about +-9999 years (or NaN) there is no calendar date to print, and the casts below
+  // would overflow (found by fuzz_netcdf: a time axis at 5e251 s).
+  if (!(std::abs(t) < 3.0e11)) return fmt::format("{:g} s from 1970-01-01T00:00:00Z", t);
   const double whole = std::floor(t);
   const long long secs = static_cast<long long>(whole);
   const long long ms = static_cast<long long>(std::llround((t - whole) * 1000.0));

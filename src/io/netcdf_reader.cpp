@@ -282,6 +282,12 @@ std::vector<double> readAxis(const NcFile& nc, int v) {
     nc.fail(nc.varName(v), fmt::format("coordinate variable has {} dimensions; only 1-D (rectilinear) axes are "
                                        "supported (curvilinear grids need regridding first)",
                                        d.size()));
+  // A header may declare any length (found by fuzz_netcdf: 1.09e9 nodes, an 8.7 GB vector);
+  // no real grid has millions of nodes along one axis (1/100 degree round the globe: 36 000).
+  constexpr std::size_t kMaxAxisNodes = std::size_t{1} << 22;
+  if (nc.dimLen(d[0]) > kMaxAxisNodes)
+    nc.fail(nc.varName(v), fmt::format("axis of {} nodes: more than the {} usvplan reads along one axis", nc.dimLen(d[0]),
+                                       kMaxAxisNodes));
   std::vector<double> a(nc.dimLen(d[0]));
   if (!a.empty()) nc.check(nc_get_var_double(nc.id(), v, a.data()), nc.varName(v), "reading values");
   const Unpack p = unpackOf(nc, v);
