@@ -15,10 +15,10 @@ targets=$(cd fuzz && ls fuzz_*.cpp | sed 's/\.cpp$//')
 cmake --build $BUILD -j2 --target $targets
 # Leaks inside libhdf5 (netCDF-4 files) are HDF5's, not ours: fuzz/lsan-suppressions.txt.
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan-suppressions.txt:print_suppressions=0"
-# Targets whose exploratory fuzzing may still find open defects: a finding is printed and its
-# input kept, but does not fail the run (regression replays always do). fuzz_netcdf: an accepted
-# field that yields a non-finite current (tests/data/fuzz-findings/netcdf/, issue 9) is open.
-ADVISORY=${USVPLAN_FUZZ_ADVISORY:-fuzz_netcdf}
+# Targets whose exploratory fuzzing may still find open defects (space-separated, default none):
+# a finding is printed and its input kept under tests/data/fuzz-findings/, but does not fail the
+# run (regression replays always do). For a target with a known, not yet fixed finding only.
+ADVISORY=${USVPLAN_FUZZ_ADVISORY:-}
 status=0
 for t in $targets; do
   name=${t#fuzz_}

@@ -812,6 +812,11 @@ NetcdfCurrent readNetcdfCurrent(const std::filesystem::path& file, const NetcdfC
           const double val = p.missing(r) ? std::numeric_limits<double>::quiet_NaN() : p.apply(r) * speed_unit[k];
           if (!std::isnan(val) && !std::isfinite(val))
             nc.fail(nc.varName(var), fmt::format("value {} is not finite after scale_factor/add_offset", r));
+          if (std::fabs(val) > kMaxSeaWaterSpeed)
+            nc.fail(nc.varName(var),
+                    fmt::format("value {} unpacks to {:.6g} m/s, beyond any sea-water velocity (limit {} m/s): "
+                                "check units, scale_factor and add_offset",
+                                r, val, kMaxSeaWaterSpeed));
           dst[(tk * wy.count + j) * wx.count + i] = static_cast<float>(val);
         }
   }

@@ -51,4 +51,8 @@ NetcdfCurrent readNetcdfCurrent(const std::filesystem::path& file, const NetcdfC
 /// refused with a message, not an out-of-memory crash.
 inline constexpr std::size_t kMaxGridValues = 64u * 1024u * 1024u;
 
+/// Largest current component accepted, m/s. The fastest tidal races run at about 8 m/s; a value
+/// beyond this is a wrong unit or packing (scale_factor/add_offset), refused rather than sailed.
+inline constexpr double kMaxSeaWaterSpeed = 50.0;
+
 }  // namespace usvplan
