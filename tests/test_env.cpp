@@ -2,6 +2,8 @@
 // R-tree queries), ship tracks.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 
 #include "usvplan/core/rng.hpp"
@@ -114,6 +116,23 @@ TEST(TimeVarying, ReproducibleFromSeedAndWithinBounds) {
   EXPECT_EQ(f.at({0, 0}, 5.1), f.at({0, 0}, 9.9));
   EXPECT_NE(f.at({0, 0}, 4.9), f.at({0, 0}, 5.1));
   EXPECT_DOUBLE_EQ(f.epochStart(12.3), 10.0);
+}
+
+TEST(TimeVarying, TabledEpochsAnswerAsTheirDraws) {
+  // at() reads the epochs of the first hour from a table drawn in the constructor and draws
+  // the others per query: both must be the eddies eddyAt gives, summed, bit for bit.
+  std::vector<Eddy> home = {{{-27, -192}, {355, 355}, 77}, {{242, 232}, {617, -617}, 134}};
+  const Vec2 uniform{0.3, -0.2};
+  const TimeVaryingEddyField f(home, uniform, CurrentVariation{10.0, 0.0, 7.0, 5.0, 3});
+  for (double t : {0.0, 4.999, 5.0, 1234.5, 3594.9, 3599.999, 3600.0, 3605.2, 1e6, -0.1, -77.0}) {
+    const Vec2 p{13.0, -40.0};
+    Vec2 want = uniform;
+    for (std::size_t i = 0; i < home.size(); ++i) want += f.eddyAt(i, t).velocity(p);
+    EXPECT_EQ(f.at(p, t), want) << "t = " << t;
+  }
+  // A NaN or an out-of-range clock gives a value, not undefined behaviour.
+  EXPECT_NO_THROW((void)f.at({0, 0}, std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_TRUE(f.at({50, 50}, 1e300).finite());
 }
 
 TEST(TimeVarying, PeakSpeedsCoverTheRange) {

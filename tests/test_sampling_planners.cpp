@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -163,6 +164,45 @@ TEST(SamplingPlanners, SameSeedGivesTheSamePathBitForBitAndAnotherSeedAnotherTre
     EXPECT_EQ(a.iterations, b.iterations) << planner;
     EXPECT_NE(a.tree, c.tree) << planner;
   }
+}
+
+TEST(SamplingPlanners, AWarmStartIsRefinedNotRediscovered) {
+  // Replanning seeds the tree with the old route: one iteration then returns a route at least
+  // as fast as it, where a cold start of one iteration finds nothing.
+  const Scenario s = sceneOne();
+  for (const std::string planner : {"rrt", "rrtstar", "coc-rrtstar"}) {
+    SCOPED_TRACE(planner);
+    const PlanResult first = planWith(planner, s, 5);
+    ASSERT_TRUE(first.feasible) << first.message;
+    PlanRequest req = PlanRequest::fromScenario(s);
+    req.budget.iterations = 1;
+    Rng cold_rng(5);
+    EXPECT_FALSE(makeGlobalPlanner(planner, s.params)->plan(req, cold_rng).feasible);
+    req.warm_start = first.path;
+    Rng warm_rng(5);
+    const auto warm_planner = makeGlobalPlanner(planner, s.params);
+    EXPECT_TRUE(warm_planner->warmStarts());
+    const PlanResult warm = warm_planner->plan(req, warm_rng);
+    if (planner == "rrt") {  // the warm route reaches the goal: RRT stops at its first path
+      ASSERT_TRUE(warm.feasible) << warm.message;
+      EXPECT_EQ(warm.iterations, 0u);
+    } else {
+      expectValidPath(warm, s, planner + " warm");
+    }
+    // No worse in the planner's own objective (rrtstar: length; coc-rrtstar: time).
+    if (planner == "rrtstar") EXPECT_LE(warm.path_length, first.path_length + 1e-9);
+    else EXPECT_LE(warm.sailing_time, first.sailing_time + 1e-9);
+  }
+  // A warm route through an island is joined only up to the blocked leg; the search goes on
+  // from there and the answer stays free.
+  PlanRequest req = PlanRequest::fromScenario(s);
+  req.warm_start = {s.start.position, {-260, -240}, s.goal.position};  // (-260, -240) is inside an island
+  ASSERT_TRUE(s.islands.inside({-260, -240}));
+  Rng rng(5);
+  expectValidPath(makeGlobalPlanner("coc-rrtstar", s.params)->plan(req, rng), s, "blocked warm start");
+  req.warm_start = {{std::numeric_limits<double>::quiet_NaN(), 0.0}};
+  EXPECT_THROW(makeGlobalPlanner("coc-rrtstar", s.params)->plan(req, rng), InputError);
+  EXPECT_FALSE(makeGlobalPlanner("astar-time", s.params)->warmStarts());
 }
 
 TEST(SamplingPlanners, BudgetsStopTheSearch) {

@@ -42,6 +42,8 @@ const std::vector<ParamInfo>& parameterTable() {
       {"lookahead", &P::lookahead, 0.1, 1e4, "m, line-of-sight lookahead on the global path"},
       {"sim_time_limit", &P::sim_time_limit, 1, 1e6, "s, a run that has not reached the goal ends here"},
       {"replan_period", &P::replan_period, 0.1, 1e5, "s, replanning period in a time-varying current"},
+      {"replan_iterations", &P::replan_iterations, 0, 1e8,
+       "iterations of a replan warm-started from the rest of the plan (sampling planners); 0 = the first plan's budget", true},
   };
   return table;
 }

@@ -82,13 +82,42 @@ double SumField::integrationStep() const {
   return h;
 }
 
+TimeVaryingEddyField::TimeVaryingEddyField(std::vector<Eddy> home, Vec2 uniform, CurrentVariation v)
+    : home_(std::move(home)), uniform_(uniform), v_(v) {
+  // The epochs of the first kTableHorizon seconds, drawn once: a leg's sub-steps and a DWA
+  // rollout query the same epoch thousands of times, and redrawing it each time (hashes,
+  // sincos, hypot) was half of scene 3's simulation time. Later (or negative) times draw.
+  if (!home_.empty() && v_.period > 0.0) {
+    const double wanted = std::ceil(kTableHorizon / v_.period);
+    const double fit = static_cast<double>(kMaxTableEddies / home_.size());
+    table_epochs_ = static_cast<std::size_t>(std::max(0.0, std::min({wanted, fit, 1e9})));
+  }
+  table_.reserve(table_epochs_ * home_.size());
+  for (std::size_t k = 0; k < table_epochs_; ++k)
+    for (std::size_t i = 0; i < home_.size(); ++i) table_.push_back(drawEddy(i, static_cast<std::int64_t>(k)));
+}
+
 double TimeVaryingEddyField::epochStart(double t) const {
   return std::floor(t / v_.period) * v_.period;
 }
 
-Eddy TimeVaryingEddyField::eddyAt(std::size_t i, double t) const {
-  const double epoch = std::floor(t / v_.period);
-  const auto k = static_cast<std::uint64_t>(static_cast<std::int64_t>(epoch));
+namespace {
+
+/// floor(t / period) as an integer, saturated (a time beyond ~1e18 periods, or NaN, would make
+/// the cast undefined).
+std::int64_t epochIndex(double t, double period) {
+  const double epoch = std::floor(t / period);
+  if (!(epoch > -9.0e18)) return std::numeric_limits<std::int64_t>::min();
+  if (!(epoch < 9.0e18)) return std::numeric_limits<std::int64_t>::max();
+  return static_cast<std::int64_t>(epoch);
+}
+
+}  // namespace
+
+Eddy TimeVaryingEddyField::eddyAt(std::size_t i, double t) const { return drawEddy(i, epochIndex(t, v_.period)); }
+
+Eddy TimeVaryingEddyField::drawEddy(std::size_t i, std::int64_t epoch) const {
+  const auto k = static_cast<std::uint64_t>(epoch);
   // Counter-based draws (SplitMix64 of seed, epoch, eddy, draw): cheap enough for the planners'
   // inner loops and free of shared state, so queries may come in any order from any thread.
   const std::uint64_t base = splitmix64(v_.seed ^ splitmix64(k ^ splitmix64(static_cast<std::uint64_t>(i) + 1)));
@@ -111,7 +140,14 @@ std::vector<Eddy> TimeVaryingEddyField::eddiesAt(double t) const {
 
 Vec2 TimeVaryingEddyField::at(Vec2 p, double t) const {
   Vec2 c = uniform_;
-  for (std::size_t i = 0; i < home_.size(); ++i) c += eddyAt(i, t).velocity(p);
+  const std::int64_t k = epochIndex(t, v_.period);
+  const std::size_t n = home_.size();
+  if (k >= 0 && static_cast<std::uint64_t>(k) < table_epochs_) {
+    const Eddy* e = table_.data() + static_cast<std::size_t>(k) * n;
+    for (std::size_t i = 0; i < n; ++i) c += e[i].velocity(p);
+    return c;
+  }
+  for (std::size_t i = 0; i < n; ++i) c += drawEddy(i, k).velocity(p);
   return c;
 }
 

@@ -98,7 +98,10 @@ class AStarTimePlanner final : public GlobalPlanner {
     Lattice lattice(s, h, req.t0, "planner.grid_resolution");
     const SpeedBound bound = speedBound(s, req.t0);
     SearchSpec spec;
-    spec.moves = latticeMoves(static_cast<int>(params_.time_directions), h, s.current->integrationStep());
+    // Moves priced with one sub-leg per cell (or the field's step, when coarser): the lattice
+    // cannot place a route finer than a cell anyway, and the polish below times the route at
+    // the field's step. Against 2 m sub-legs this is ~2.5x fewer current queries per move.
+    spec.moves = latticeMoves(static_cast<int>(params_.time_directions), h, std::max(s.current->integrationStep(), h));
     spec.cost = LegCost::Time;
     spec.heuristic_speed = bound.heuristic_speed;
     spec.budget = req.budget;
@@ -116,6 +119,8 @@ class AStarTimePlanner final : public GlobalPlanner {
     PolishOptions opt;
     opt.leg_levels = {40.0, 20.0};
     opt.initial_step = 0.5 * h;
+    opt.min_step = 0.1;  // m: finer steps bought < 1e-4 of the time for 2/3 of astar-time's compute
+
     PolishReport pr;
     std::vector<Vec2> route = polishRoute(req, o.path, opt, pr, &clock);
     r.extra.emplace_back("time_lattice", pr.time_before);

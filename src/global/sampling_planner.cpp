@@ -107,6 +107,8 @@ void validate(const PlanRequest& r) {
   if (r.budget.time_limit && !(*r.budget.time_limit > 0.0))
     throw InputError("", "--time-limit", "must be > 0 s");
   if (r.budget.iterations && *r.budget.iterations == 0) throw InputError("", "--iterations", "must be > 0");
+  for (const Vec2& w : r.warm_start)
+    if (!w.finite()) throw InputError("", "warm_start", "not a finite position");
 }
 
 /// Why a start or goal is unusable, or "" (placementProblem's rule, without a loader).
@@ -159,6 +161,17 @@ PlanResult SamplingPlanner::plan(const PlanRequest& request, Rng& rng) {
   const SearchView view{tree, request, clock};
   std::vector<int> goal_nodes;
   if (distance(request.start, request.goal) <= request.goal_tolerance) goal_nodes.push_back(0);
+  // Warm start: the old route as a chain from the root, as far as it stays free and sailable
+  // in this (live) field. Its vertices skip OCConstraints: they are the route being refined.
+  for (int tip = 0; const Vec2& w : request.warm_start) {
+    const Vec2 from = tree.position(tip);
+    if (w == from) continue;
+    if (!scenario.bounds.contains(w) || !obstacles.segmentFree(from, w)) break;
+    const double c = tree.cost(tip) + cost.leg(from, w, clock(tip));
+    if (!std::isfinite(c) || tree.size() >= max_nodes) break;
+    tip = tree.add(w, tip, c);
+    if (distance(w, request.goal) <= request.goal_tolerance) goal_nodes.push_back(tip);
+  }
 
   std::vector<int> neighbours;
   struct Candidate {

@@ -155,6 +155,7 @@ class SamplingPlanner final : public GlobalPlanner {
   SamplingPlanner(SamplingPlannerSpec spec, const PlannerParams& params) : spec_(std::move(spec)), params_(params) {}
   std::string name() const override { return spec_.name; }
   PlanResult plan(const PlanRequest& request, Rng& rng) override;
+  bool warmStarts() const override { return true; }
 
  private:
   SamplingPlannerSpec spec_;

@@ -220,6 +220,19 @@ SimResult simulate(const SimRequest& request) {
       again.start = own.position;
       again.t0 = t;
       again.budget = request.global_budget;
+      if (global->warmStarts()) {
+        // Refine the rest of the current route on the live field rather than start afresh: a
+        // warm-started replan needs a fraction of the first plan's iterations
+        // (docs/simulation.md, "Replanning", has the comparison).
+        again.warm_start.push_back(own.position);
+        const std::vector<Vec2>& route = los.path();
+        again.warm_start.insert(again.warm_start.end(), route.begin() + static_cast<std::ptrdiff_t>(los.nextVertex()),
+                                route.end());
+        if (P.replan_iterations > 0) {
+          const auto n = static_cast<std::uint64_t>(std::llround(P.replan_iterations));
+          again.budget.iterations = std::min(n, request.global_budget.iterations.value_or(n));
+        }
+      }
       const Stopwatch sw;
       PlanResult plan = global->plan(again, rng);
       res.global_compute_time += sw.cpu();

@@ -50,6 +50,7 @@ struct PlannerParams {
   double lookahead{40};            ///< m, line-of-sight lookahead on the global path
   double sim_time_limit{600};      ///< s, run ends here if the goal was not reached
   double replan_period{5};         ///< s, replanning in a time-varying current (scene 3)
+  double replan_iterations{1000};  ///< iteration budget of a warm-started replan; 0 = the first plan's (docs/simulation.md)
 };
 
 struct ParamInfo {

@@ -2,6 +2,7 @@
 // Plane vectors and angle helpers. Frame: x east, y north, angles in radians counter-clockwise
 // from east (mathematical convention), as in the scenario format.
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace usvplan {
@@ -27,7 +28,13 @@ struct Vec2 {
   /// z component of the 3-D cross product: > 0 when o is counter-clockwise of *this.
   constexpr double cross(Vec2 o) const { return x * o.y - y * o.x; }
   constexpr double squaredNorm() const { return x * x + y * y; }
-  double norm() const { return std::hypot(x, y); }
+  /// sqrt(x² + y²); std::hypot only where the squares would overflow or underflow. hypot's
+  /// extra care cost a tenth of the planners' time, and no value in range needs it.
+  double norm() const {
+    const double s = x * x + y * y;
+    if (s >= std::numeric_limits<double>::min() && s <= std::numeric_limits<double>::max()) return std::sqrt(s);
+    return std::hypot(x, y);
+  }
   /// Angle of the vector, (-pi, pi], counter-clockwise from east.
   double angle() const { return std::atan2(y, x); }
   Vec2 normalized() const { const double n = norm(); return n > 0.0 ? Vec2{x / n, y / n} : Vec2{}; }

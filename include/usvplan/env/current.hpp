@@ -108,8 +108,7 @@ struct CurrentVariation {
 
 class TimeVaryingEddyField final : public CurrentField {
  public:
-  TimeVaryingEddyField(std::vector<Eddy> home, Vec2 uniform, CurrentVariation v)
-      : home_(std::move(home)), uniform_(uniform), v_(v) {}
+  TimeVaryingEddyField(std::vector<Eddy> home, Vec2 uniform, CurrentVariation v);
   Vec2 at(Vec2 p, double t) const override;
   bool timeVarying() const override { return true; }
   /// The eddies as they are during epoch containing t.
@@ -121,9 +120,18 @@ class TimeVaryingEddyField final : public CurrentField {
   double epochStart(double t) const;
 
  private:
+  Eddy drawEddy(std::size_t i, std::int64_t epoch) const;  ///< eddy i during epoch `epoch`
+
+  /// Epochs drawn ahead in the constructor: those starting in [0, kTableHorizon) s, at most
+  /// kMaxTableEddies eddies in all (the rest are drawn per query, with the same result).
+  static constexpr double kTableHorizon = 3600.0;
+  static constexpr std::size_t kMaxTableEddies = std::size_t{1} << 16;
+
   std::vector<Eddy> home_;
   Vec2 uniform_;
   CurrentVariation v_;
+  std::size_t table_epochs_{0};
+  std::vector<Eddy> table_;  ///< epoch-major: table_[k * home_.size() + i]
 };
 
 struct Bounds {

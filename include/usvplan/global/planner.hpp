@@ -35,6 +35,11 @@ struct PlanRequest {
   double t0{0};  ///< clock at the start (replanning mid-run in a time-varying current)
   PlanBudget budget;
   bool record_tree{false};  ///< keep tree edges for pictures
+  /// Replanning: a path from near `start` towards the goal (the rest of the previous plan). A
+  /// planner whose warmStarts() is true seeds its search with it, joined leg by leg from start
+  /// while each leg is free and sailable, so it refines the old route instead of rediscovering
+  /// it; the others ignore it.
+  std::vector<Vec2> warm_start;
 
   static PlanRequest fromScenario(const Scenario& s) {
     PlanRequest r;
@@ -68,6 +73,9 @@ class GlobalPlanner {
   /// Plans from request.start to request.goal. Never throws for an infeasible problem: it
   /// returns feasible = false with a message. Throws InputError for a malformed request.
   virtual PlanResult plan(const PlanRequest& request, Rng& rng) = 0;
+  /// Whether plan() uses PlanRequest::warm_start (the simulator then gives replans the smaller
+  /// budget `replan_iterations`).
+  virtual bool warmStarts() const { return false; }
 };
 
 /// Names accepted by makeGlobalPlanner (the CLI's --planner).
