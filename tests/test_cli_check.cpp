@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "usvplan/core/rng.hpp"
 
 namespace {
@@ -22,40 +23,12 @@ namespace fs = std::filesystem;
 const fs::path kBad = fs::path(USVPLAN_SOURCE_DIR) / "tests/data/bad";
 const fs::path kScenes = fs::path(USVPLAN_SOURCE_DIR) / "scenarios";
 
-struct CliRun {
-  int exit_code{-1};
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratchDir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("usvplan-cli-check-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-/// Runs `usvplan ARGS` with stdout and stderr captured into files.
-CliRun runCli(const std::string& args) {
-  const fs::path out = scratchDir() / "stdout.txt", err = scratchDir() / "stderr.txt";
-  const std::string cmd = std::string("'") + USVPLAN_CLI + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+namespace cli_test = usvplan::cli_test;
+using cli_test::CliRun;
+using cli_test::quoted;
+using cli_test::slurp;
+fs::path scratchDir() { return cli_test::scratchDir("cli-check"); }
+CliRun runCli(const std::string& args) { return cli_test::runCli(args, scratchDir()); }
 
 struct BadCase {
   const char* file;      ///< in tests/data/bad/
@@ -123,7 +96,7 @@ const BadCase kBadCases[] = {
 
 void expectRefused(const fs::path& file, const std::string& expected) {
   const CliRun r = runCli("check " + quoted(file));
-  EXPECT_EQ(r.exit_code, 2) << file << "\nstderr: " << r.err;
+  EXPECT_EQ(r.code, 2) << file << "\nstderr: " << r.err;
   // One line: "usvplan: FILE: KEY.PATH: problem".
   EXPECT_EQ(r.err.rfind("usvplan: " + file.string() + ": ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find(expected), std::string::npos) << file << "\nexpected: " << expected << "\nstderr:   " << r.err;
@@ -184,7 +157,7 @@ TEST(CliCheck, RefusesGeneratedHostileFiles) {
 TEST(CliCheck, SummarisesScene1AsJson) {
   const fs::path json_file = scratchDir() / "scene1.json";
   const CliRun r = runCli("check " + quoted(kScenes / "scene1-currents.yaml") + " --json " + quoted(json_file));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("islands   14, inflation 1.3"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(json_file));
@@ -211,7 +184,7 @@ TEST(CliCheck, SummarisesScene1AsJson) {
 
 TEST(CliCheck, JsonToStdoutAndTheOtherScenes) {
   const CliRun r = runCli("check " + quoted(kScenes / "scene3-dynamic.yaml") + " --json -");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);  // stdout is the JSON alone
   EXPECT_EQ(j.at("islands"), 12);
   EXPECT_EQ(j.at("current").at("kind"), "time-varying eddies");
@@ -221,7 +194,7 @@ TEST(CliCheck, JsonToStdoutAndTheOtherScenes) {
   EXPECT_NEAR(j.at("ships")[2].at("speed").get<double>(), 5.0, 1e-9);
 
   const CliRun r2 = runCli("check " + quoted(kScenes / "scene2-ships.yaml"));
-  EXPECT_EQ(r2.exit_code, 0) << r2.err;
+  EXPECT_EQ(r2.code, 0) << r2.err;
   EXPECT_NE(r2.out.find("TS2"), std::string::npos) << r2.out;
 }
 
@@ -232,7 +205,7 @@ TEST(CliCheck, InfeasibleStraightLineIsNullInJson) {
                          "goal: {position: [90, 50]}\nvessel: {speed: 2}\ncurrent: {uniform: [0, 3]}\n";
   const fs::path json_file = scratchDir() / "strong.json";
   const CliRun r = runCli("check " + quoted(file) + " --json " + quoted(json_file));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("in the current infeasible"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(json_file));

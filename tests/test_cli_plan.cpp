@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -18,38 +20,13 @@ using nlohmann::json;
 
 const fs::path kScene1 = fs::path(USVPLAN_SOURCE_DIR) / "scenarios/scene1-currents.yaml";
 
-struct PlanRun {
-  int exit_code{-1};
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("usvplan-cli-plan-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
-
+namespace cli_test = usvplan::cli_test;
+using PlanRun = cli_test::CliRun;
+using cli_test::quoted;
+using cli_test::slurp;
+fs::path scratch() { return cli_test::scratchDir("cli-plan"); }
 /// Runs `usvplan plan ARGS` in the scratch folder with stdout and stderr captured.
-PlanRun plan(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = "cd " + quoted(scratch()) + " && '" + USVPLAN_CLI + "' plan " + args + " >" + quoted(out) +
-                          " 2>" + quoted(err);
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+PlanRun plan(const std::string& args) { return cli_test::runCli("plan " + args, scratch()); }
 
 fs::path writeScenario(const std::string& name, const std::string& body) {
   const fs::path p = scratch() / name;
@@ -61,7 +38,7 @@ const char* kVessel = "vessel: {speed: 10, max_yaw_rate: 0.8, max_accel: 2.0, ma
 
 TEST(CliPlan, SceneOneJsonToStdoutHasTheContractFields) {
   const PlanRun r = plan(quoted(kScene1) + " --planner coc-rrtstar --seed 3 --iterations 1500 --json -");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);  // nothing but JSON on stdout
   ASSERT_TRUE(j.is_object());
   for (const char* key : {"planner", "seed", "feasible", "path", "path_length", "sailing_time", "compute_time",
@@ -84,7 +61,7 @@ TEST(CliPlan, SceneOneJsonToStdoutHasTheContractFields) {
 
 TEST(CliPlan, SeveralPlannersGiveAnArrayInOrderAndTheSummaryOtherwise) {
   const PlanRun r = plan(quoted(kScene1) + " --planner rrt,rrtstar --iterations 800 --start -94,-27 --goal 347,-451 --json -");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   ASSERT_TRUE(j.is_array());
   ASSERT_EQ(j.size(), 2u);
@@ -94,7 +71,7 @@ TEST(CliPlan, SeveralPlannersGiveAnArrayInOrderAndTheSummaryOtherwise) {
 
   const fs::path file = scratch() / "plan.json";
   const PlanRun text = plan(quoted(kScene1) + " --planner rrt --iterations 800 --tree --json " + quoted(file));
-  ASSERT_EQ(text.exit_code, 0) << text.err;
+  ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.out.find("rrt"), std::string::npos);
   EXPECT_NE(text.out.find("sailing_s"), std::string::npos);
   const json k = json::parse(slurp(file));
@@ -114,7 +91,7 @@ TEST(CliPlan, WalledInGoalExitsOneWithAMessage) {
                                                       "    - polygon: [[70, 70], [80, 70], [80, 130], [70, 130]]\n"
                                                       "    - polygon: [[120, 70], [130, 70], [130, 130], [120, 130]]\n");
   const PlanRun r = plan(quoted(s) + " --planner rrt --iterations 1000 --json -");
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("no feasible path"), std::string::npos) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["feasible"], false);
@@ -125,18 +102,18 @@ TEST(CliPlan, WalledInGoalExitsOneWithAMessage) {
 TEST(CliPlan, BadArgumentsExitTwoNamingTheOption) {
   for (const std::string bad : {"--start 1,x", "--start 1", "--goal nan,3", "--start '1,2,3'"}) {
     const PlanRun r = plan(quoted(kScene1) + " " + bad);
-    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_EQ(r.code, 2) << bad;
     EXPECT_NE(r.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << r.err;
   }
   const PlanRun unknown = plan(quoted(kScene1) + " --planner rrt,warp-drive");
-  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.code, 2);
   EXPECT_NE(unknown.err.find("warp-drive"), std::string::npos) << unknown.err;
   const PlanRun island = plan(quoted(kScene1) + " --start -270,-235");  // inside an island
-  EXPECT_EQ(island.exit_code, 2);
+  EXPECT_EQ(island.code, 2);
   EXPECT_NE(island.err.find("--start"), std::string::npos) << island.err;
-  EXPECT_EQ(plan(quoted(kScene1) + " --iterations 0").exit_code, 2);
-  EXPECT_EQ(plan(quoted(kScene1) + " --time-limit -1").exit_code, 2);
-  EXPECT_EQ(plan(quoted(scratch() / "no-such-file.yaml")).exit_code, 2);
+  EXPECT_EQ(plan(quoted(kScene1) + " --iterations 0").code, 2);
+  EXPECT_EQ(plan(quoted(kScene1) + " --time-limit -1").code, 2);
+  EXPECT_EQ(plan(quoted(scratch() / "no-such-file.yaml")).code, 2);
 }
 
 TEST(CliPlan, GapComparesWithTheCachedReference) {
@@ -147,7 +124,7 @@ TEST(CliPlan, GapComparesWithTheCachedReference) {
                                                      kVessel + "current: {uniform: [2.0, -1.0]}\n");
   fs::remove_all(scratch() / "out");
   const PlanRun first = plan(quoted(s) + " --planner coc-rrtstar,rrt --gap --json -");
-  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(first.code, 0) << first.err;
   const json j = json::parse(first.out);
   ASSERT_TRUE(j.is_array());
   const double coc_gap = j[0]["optimality_gap"].get<double>();
@@ -158,7 +135,7 @@ TEST(CliPlan, GapComparesWithTheCachedReference) {
   for (const auto& e : fs::directory_iterator(scratch() / "out/.cache")) cached += e.path().extension() == ".json";
   EXPECT_EQ(cached, 1);
   const PlanRun second = plan(quoted(s) + " --planner coc-rrtstar --gap --json -");
-  ASSERT_EQ(second.exit_code, 0) << second.err;
+  ASSERT_EQ(second.code, 0) << second.err;
   EXPECT_DOUBLE_EQ(json::parse(second.out)["optimality_gap"].get<double>(), coc_gap);
 }
 

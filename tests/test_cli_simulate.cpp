@@ -12,48 +12,20 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kScenes = fs::path(USVPLAN_SOURCE_DIR) / "scenarios";
 
-struct CliRun {
-  int exit_code{-1};
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratchDir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("usvplan-cli-simulate-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-/// Runs `usvplan ARGS` with stdout and stderr captured into files (stderr is not a terminal,
-/// so no progress line).
-CliRun runCli(const std::string& args) {
-  const fs::path out = scratchDir() / "stdout.txt", err = scratchDir() / "stderr.txt";
-  const std::string cmd =
-      std::string("'") + USVPLAN_CLI + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+namespace cli_test = usvplan::cli_test;
+using cli_test::CliRun;
+using cli_test::quoted;
+using cli_test::slurp;
+fs::path scratchDir() { return cli_test::scratchDir("cli-simulate"); }
+CliRun runCli(const std::string& args) { return cli_test::runCli(args, scratchDir()); }
 
 const std::string kScene1 = quoted(kScenes / "scene1-currents.yaml");
 
@@ -63,7 +35,7 @@ TEST(CliSimulate, Scene1JsonAndCsvFollowTheContract) {
   const fs::path csv = scratchDir() / "run.csv";
   const CliRun r =
       runCli("simulate " + kScene1 + " --global astar-time --local none --seed 3 --json - --csv " + quoted(csv));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   for (const char* key : {"global", "local", "seed", "reached_goal", "path_length", "sailing_time", "collisions",
                           "compute_time", "global_compute_time", "local_compute_time", "replans", "trajectory",
@@ -101,7 +73,7 @@ TEST(CliSimulate, GoalNotReachedInTimeExitsOne) {
   const fs::path file = scratchDir() / "scene1-short.yaml";
   std::ofstream(file) << slurp(kScenes / "scene1-currents.yaml") << "  sim_time_limit: 5\n";
   const CliRun r = runCli("simulate " + quoted(file) + " --global astar --local none --json -");
-  ASSERT_EQ(r.exit_code, 1) << r.err;
+  ASSERT_EQ(r.code, 1) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["reached_goal"].get<bool>());
   EXPECT_NEAR(j["sailing_time"].get<double>(), 5.0, 1e-9);
@@ -109,42 +81,42 @@ TEST(CliSimulate, GoalNotReachedInTimeExitsOne) {
 
 TEST(CliSimulate, BadInputExitsTwoWithOneLine) {
   const CliRun unknown_local = runCli("simulate " + kScene1 + " --global astar --local no-such");
-  EXPECT_EQ(unknown_local.exit_code, 2);
+  EXPECT_EQ(unknown_local.code, 2);
   EXPECT_NE(unknown_local.err.find("--local"), std::string::npos) << unknown_local.err;
   const CliRun unknown_global = runCli("simulate " + kScene1 + " --global no-such --local none");
-  EXPECT_EQ(unknown_global.exit_code, 2);
+  EXPECT_EQ(unknown_global.code, 2);
   EXPECT_NE(unknown_global.err.find("no-such"), std::string::npos) << unknown_global.err;
   const CliRun missing = runCli("simulate " + quoted(scratchDir() / "nowhere.yaml") + " --local none");
-  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.code, 2);
   const CliRun bad_start = runCli("simulate " + kScene1 + " --local none --start 1,two");
-  EXPECT_EQ(bad_start.exit_code, 2);
+  EXPECT_EQ(bad_start.code, 2);
   EXPECT_NE(bad_start.err.find("--start"), std::string::npos) << bad_start.err;
   const CliRun off_map = runCli("simulate " + kScene1 + " --local none --goal 900,0");
-  EXPECT_EQ(off_map.exit_code, 2);
+  EXPECT_EQ(off_map.code, 2);
   EXPECT_NE(off_map.err.find("--goal"), std::string::npos) << off_map.err;
   const CliRun both_stdout = runCli("simulate " + kScene1 + " --local none --json - --csv -");
-  EXPECT_EQ(both_stdout.exit_code, 2);
+  EXPECT_EQ(both_stdout.code, 2);
 }
 
 TEST(CliSimulate, SameSeedSameOutput) {
   const std::string args =
       "simulate " + kScene1 + " --global coc-rrtstar --iterations 500 --local none --seed 11 --csv -";
   const CliRun a = runCli(args), b = runCli(args);
-  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(a.out, b.out);
 }
 
 TEST(CliVessel, PrintsTurningCircleAndStoppingDistance) {
   const CliRun k = runCli("vessel --model kinematic --speed 10");
-  ASSERT_EQ(k.exit_code, 0) << k.err;
+  ASSERT_EQ(k.code, 0) << k.err;
   EXPECT_NE(k.out.find("turning diameter"), std::string::npos) << k.out;
   EXPECT_NE(k.out.find("stopping distance"), std::string::npos) << k.out;
   EXPECT_NE(k.out.find("25.0000 m"), std::string::npos) << k.out;  // 2u/r = u^2/(2a) = 25 m at 10 m/s
   const CliRun d = runCli("vessel --model 3dof");
-  ASSERT_EQ(d.exit_code, 0) << d.err;
+  ASSERT_EQ(d.code, 0) << d.err;
   EXPECT_NE(d.out.find("crash-stop distance"), std::string::npos) << d.out;
   EXPECT_NE(d.out.find("viknes830-fast"), std::string::npos) << d.out;
-  EXPECT_EQ(runCli("vessel --model hovercraft").exit_code, 2);
-  EXPECT_EQ(runCli("vessel --speed -1").exit_code, 2);
-  EXPECT_EQ(runCli("vessel --model 3dof --preset dinghy").exit_code, 2);
+  EXPECT_EQ(runCli("vessel --model hovercraft").code, 2);
+  EXPECT_EQ(runCli("vessel --speed -1").code, 2);
+  EXPECT_EQ(runCli("vessel --model 3dof --preset dinghy").code, 2);
 }

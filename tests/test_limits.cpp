@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/timer.hpp"
 #include "usvplan/global/planner.hpp"
@@ -197,32 +198,9 @@ TEST(Limits, OverlongSimulationIsRefused) {
 // ---------------------------------------------------------------------------------------------
 // The CLI: exit codes and messages
 
-struct CliRun {
-  int code{-1};
-  std::string out, err;
-};
-
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("usvplan-limits-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-CliRun cli(const std::string& args) {
-  const std::string cmd = "cd '" + scratch().string() + "' && '" + USVPLAN_CLI + "' " + args + " >out.txt 2>err.txt";
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(scratch() / "out.txt"), slurp(scratch() / "err.txt")};
-}
+using cli_test::CliRun;
+fs::path scratch() { return cli_test::scratchDir("limits"); }
+CliRun cli(const std::string& args) { return cli_test::runCli(args, scratch()); }
 
 TEST(LimitsCli, AbsurdInputsGetAMessageAndExitCode) {
   std::ofstream(scratch() / "huge.yaml") << header(1e7);

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/io/scenario_loader.hpp"
@@ -231,24 +232,8 @@ TEST(Robust, SameSeedSameSummary) {
   EXPECT_EQ(a.by_kind, b.by_kind);
 }
 
-struct CliRun {
-  int code{-1};
-  std::string out, err;
-};
-
-CliRun cli(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("usvplan-robust-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = "cd '" + dir.string() + "' && '" + USVPLAN_CLI + "' " + args + " >out.txt 2>err.txt";
-  const int status = std::system(cmd.c_str());
-  auto slurp = [&](const char* f) {
-    std::ifstream in(dir / f);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp("out.txt"), slurp("err.txt")};
-}
+using cli_test::CliRun;
+CliRun cli(const std::string& args) { return cli_test::runCli(args, cli_test::scratchDir("robust")); }
 
 TEST(RobustCli, SummaryAndExitCodes) {
   const CliRun ok = cli("robust --count 3 --seed 4 --simulate-every 0 --planners astar,rrt --out rob");

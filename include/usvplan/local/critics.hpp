@@ -102,7 +102,6 @@ class DStarCritic final : public Critic {
 
  private:
   double weight_, cap_;
-  bool islands_in_play_{false};
   std::vector<double> psi_;
 };
 
