@@ -11,8 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_support.hpp"
+#include "usvplan/io/geo.hpp"
 
 namespace {
 
@@ -66,6 +68,56 @@ TEST(CliSimulate, Scene1JsonAndCsvFollowTheContract) {
   std::size_t rows = 1;
   for (std::string line; std::getline(lines, line);) ++rows;
   EXPECT_EQ(rows, traj.size());
+}
+
+TEST(CliSimulate, AGeographicScenarioCarriesDegreesBesideMetres) {
+  // origin: {lat, lon} puts every output position in WGS84 degrees too (docs/real-data.md).
+  const fs::path dir = scratchDir();
+  const fs::path scene = dir / "geo.yaml", csv = dir / "geo.csv";
+  std::ofstream(scene) << "format: 1\nname: geo\norigin: {lat: 55.2, lon: 10.85}\n"
+                          "bounds: [[-300, -300], [300, 300]]\nstart: {position: [-200, 0], heading: 0}\n"
+                          "goal: {position: [200, 50], tolerance: 10}\nvessel: {speed: 10}\n";
+  const CliRun r = runCli("simulate " + quoted(scene) + " --global astar-time --local none --json - --csv " + quoted(csv));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["origin"]["lat"], 55.2);
+  EXPECT_EQ(j["origin"]["lon"], 10.85);
+  const auto& traj = j["trajectory"];
+  const auto& geo = j["trajectory_geo"];
+  ASSERT_EQ(geo.size(), traj.size());
+  const usvplan::LocalProjection proj(usvplan::GeoOrigin{55.2, 10.85});
+  for (std::size_t i = 0; i < traj.size(); i += 37) {
+    const usvplan::LatLon want = proj.toLatLon({traj[i][1].get<double>(), traj[i][2].get<double>()});
+    EXPECT_NEAR(geo[i][0].get<double>(), want.lat, 1e-12);
+    EXPECT_NEAR(geo[i][1].get<double>(), want.lon, 1e-12);
+  }
+  // 200 m west of the origin: the same latitude to a metre, about 0.0031 degrees of longitude west.
+  EXPECT_NEAR(geo[0][0].get<double>(), 55.2, 1e-5);
+  EXPECT_NEAR(geo[0][1].get<double>(), 10.85 - 200.0 / (111320.0 * std::cos(55.2 * 3.141592653589793 / 180.0)), 2e-5);
+  EXPECT_EQ(j["global_path_geo"].size(), j["global_path"].size());
+  EXPECT_EQ(j["global_paths_geo"].size(), j["global_paths"].size());
+  std::istringstream lines(slurp(csv));
+  std::string header, first;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  EXPECT_EQ(header, "t,x,y,heading,u,r,lat,lon");
+  std::vector<double> row;
+  std::istringstream cells(first);
+  for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+  ASSERT_EQ(row.size(), 8u) << first;
+  EXPECT_EQ(row[6], geo[0][0].get<double>());
+  EXPECT_EQ(row[7], geo[0][1].get<double>());
+  // plan --json too; a scenario in metres only has none of these keys.
+  const CliRun p = runCli("plan " + quoted(scene) + " --planner astar --json -");
+  ASSERT_EQ(p.code, 0) << p.err;
+  const nlohmann::json plan = nlohmann::json::parse(p.out);  // one planner: one object
+  ASSERT_TRUE(plan.contains("path_geo")) << p.out;
+  EXPECT_EQ(plan["path_geo"].size(), plan["path"].size());
+  EXPECT_NEAR(plan["path_geo"][0][0].get<double>(), geo[0][0].get<double>(), 1e-12);
+  const CliRun metres = runCli("simulate " + kScene1 + " --global astar --local none --json -");
+  ASSERT_EQ(metres.code, 0) << metres.err;
+  const nlohmann::json m = nlohmann::json::parse(metres.out);
+  EXPECT_FALSE(m.contains("origin") || m.contains("trajectory_geo") || m.contains("global_path_geo"));
 }
 
 TEST(CliSimulate, GoalNotReachedInTimeExitsOne) {

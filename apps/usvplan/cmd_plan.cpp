@@ -188,6 +188,7 @@ int runPlan(const PlanOptions& o) {
   for (std::size_t i = 0; i < results.size(); ++i) {
     PlanJsonOptions jo;
     jo.timings = !o.no_timings;
+    jo.origin = scenario.origin;
     json j = planResultToJson(results[i], jo);
     j["seed"] = o.seed;
     j["scenario"] = scenario.name;

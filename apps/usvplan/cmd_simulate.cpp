@@ -116,7 +116,7 @@ int run(const SimulateOptions& o) {
   if (!o.json.empty()) writeText(o.json, "--json", simResultToJson(result, &scenario, jo).dump(2) + "\n");
   if (!o.csv.empty()) {
     std::ostringstream csv;
-    writeTrajectoryCsv(result, csv);
+    writeTrajectoryCsv(result, csv, scenario.origin);
     writeText(o.csv, "--csv", csv.str());
   }
   if (!o.svg.empty() || !o.png.empty()) drawSimulationPictures(scenario, result, o.svg, o.png);

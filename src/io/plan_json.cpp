@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "usvplan/io/geo.hpp"
+
 namespace usvplan {
 
 nlohmann::json numberOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
@@ -15,6 +17,12 @@ nlohmann::json planResultToJson(const PlanResult& r, const PlanJsonOptions& opti
   j["planner"] = r.planner;
   j["feasible"] = r.feasible;
   j["path"] = std::move(path);
+  if (options.origin) {
+    nlohmann::json geo = nlohmann::json::array();
+    for (const LatLon& g : LocalProjection(*options.origin).toLatLon(r.path))
+      geo.push_back(nlohmann::json::array({numberOrNull(g.lat), numberOrNull(g.lon)}));
+    j["path_geo"] = std::move(geo);
+  }
   j["path_length"] = numberOrNull(r.path_length);
   j["sailing_time"] = numberOrNull(r.sailing_time);
   if (options.timings) j["compute_time"] = numberOrNull(r.compute_time);

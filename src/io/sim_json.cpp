@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "usvplan/io/geo.hpp"
+
 namespace usvplan {
 
 nlohmann::json finiteOrNull(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
@@ -14,6 +16,12 @@ namespace {
 nlohmann::json pathJson(const std::vector<Vec2>& path) {
   nlohmann::json out = nlohmann::json::array();
   for (const Vec2& p : path) out.push_back({p.x, p.y});
+  return out;
+}
+
+nlohmann::json geoPathJson(const LocalProjection& proj, const std::vector<Vec2>& path) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const LatLon& g : proj.toLatLon(path)) out.push_back({finiteOrNull(g.lat), finiteOrNull(g.lon)});
   return out;
 }
 
@@ -84,13 +92,40 @@ nlohmann::json simResultToJson(const SimResult& r, const Scenario* scenario, con
                       {"message", fp.message}};
   if (options.timings) plan["compute_time"] = finiteOrNull(fp.compute_time);
   j["first_plan"] = std::move(plan);
+
+  if (scenario && scenario->origin) {
+    // The same positions in WGS84 degrees, through the projection the loader used.
+    const LocalProjection proj(*scenario->origin);
+    j["origin"] = {{"lat", scenario->origin->lat}, {"lon", scenario->origin->lon}};
+    std::vector<Vec2> track;
+    track.reserve(r.trajectory.size());
+    for (const TrajectorySample& s : r.trajectory) track.push_back({s.x, s.y});
+    j["trajectory_geo"] = geoPathJson(proj, track);
+    j["global_path_geo"] = geoPathJson(proj, r.global_paths.empty() ? std::vector<Vec2>{} : r.global_paths.front());
+    nlohmann::json geo_paths = nlohmann::json::array();
+    for (const auto& path : r.global_paths) geo_paths.push_back(geoPathJson(proj, path));
+    j["global_paths_geo"] = std::move(geo_paths);
+  }
   return j;
 }
 
-void writeTrajectoryCsv(const SimResult& r, std::ostream& out) {
-  out << "t,x,y,heading,u,r\n";
-  for (const TrajectorySample& s : r.trajectory)
-    out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", s.t, s.x, s.y, s.heading, s.u, s.r);
+void writeTrajectoryCsv(const SimResult& r, std::ostream& out, const std::optional<GeoOrigin>& origin) {
+  if (!origin) {
+    out << "t,x,y,heading,u,r\n";
+    for (const TrajectorySample& s : r.trajectory)
+      out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", s.t, s.x, s.y, s.heading, s.u, s.r);
+    return;
+  }
+  std::vector<Vec2> track;
+  track.reserve(r.trajectory.size());
+  for (const TrajectorySample& s : r.trajectory) track.push_back({s.x, s.y});
+  const std::vector<LatLon> geo = LocalProjection(*origin).toLatLon(track);
+  out << "t,x,y,heading,u,r,lat,lon\n";
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const TrajectorySample& s = r.trajectory[i];
+    out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", s.t, s.x, s.y, s.heading,
+                       s.u, s.r, geo[i].lat, geo[i].lon);
+  }
 }
 
 }  // namespace usvplan

@@ -4,6 +4,7 @@
 // extra figures and, when it was recorded, the tree. JSON has no infinity: a non-finite number
 // (an infeasible plan's +inf sailing time) is written as null.
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "usvplan/global/planner.hpp"
 
@@ -12,6 +13,8 @@ namespace usvplan {
 struct PlanJsonOptions {
   /// Write compute_time. Off, two runs with the same seed give identical text.
   bool timings{true};
+  /// The scenario's origin: then "path_geo" gives the path in WGS84 degrees, [lat, lon] pairs.
+  std::optional<GeoOrigin> origin;
 };
 
 nlohmann::json planResultToJson(const PlanResult& result, const PlanJsonOptions& options = {});

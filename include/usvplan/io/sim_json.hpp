@@ -3,6 +3,7 @@
 // trajectory as CSV. Non-finite numbers (an infeasible plan's +inf sailing time) are written
 // as null, since JSON has no infinity.
 #include <iosfwd>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -17,13 +18,17 @@ struct SimJsonOptions {
   bool timings{true};
 };
 
-/// `scenario` may be null (then "scenario" is null).
+/// `scenario` may be null (then "scenario" is null). A scenario with an `origin` also gets
+/// "origin" {lat, lon} and, beside every position array in metres, its WGS84 twin in degrees
+/// ([lat, lon] pairs): "trajectory_geo" (one per trajectory sample), "global_path_geo",
+/// "global_paths_geo" (docs/real-data.md, "Outputs").
 nlohmann::json simResultToJson(const SimResult& result, const Scenario* scenario, const SimJsonOptions& options = {});
 
 /// A finite number, or null.
 nlohmann::json finiteOrNull(double x);
 
 /// Header `t,x,y,heading,u,r`, then one line per trajectory sample (17 significant digits).
-void writeTrajectoryCsv(const SimResult& result, std::ostream& out);
+/// With `origin`, two more columns `lat,lon` (WGS84 degrees of x, y).
+void writeTrajectoryCsv(const SimResult& result, std::ostream& out, const std::optional<GeoOrigin>& origin = std::nullopt);
 
 }  // namespace usvplan
