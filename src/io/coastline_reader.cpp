@@ -16,32 +16,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "coastline_internal.hpp"
 #include "usvplan/core/error.hpp"
 
 namespace usvplan {
-namespace {
 
-namespace bg = boost::geometry;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPoly = bg::model::polygon<BPoint>;  // clockwise, closed
-using BMulti = bg::model::multi_polygon<BPoly>;
-using BBox = bg::model::box<BPoint>;
-using Ring = std::vector<Vec2>;  // not closed
-
-/// A land outline as read, in the file's coordinates; `where` names it in messages.
-struct SourcePolygon {
-  Ring outer;
-  std::size_t holes{0};
-  std::string where;
-};
-
-struct Reading {
-  std::string file;  // as given, for messages
-  std::vector<SourcePolygon> polygons;
-  std::vector<std::string> notes;
-  CoordinateUnits units{CoordinateUnits::Auto};
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const { throw InputError(file, where, what); }
-};
+namespace coastline_detail {
 
 double signedArea(const Ring& r) {
   double a = 0.0;
@@ -49,8 +29,6 @@ double signedArea(const Ring& r) {
   return 0.5 * a;
 }
 
-/// Drops the closing point and repeated consecutive points; refuses fewer than 3 distinct
-/// points or non-finite coordinates.
 Ring cleanRing(const Reading& rd, const std::string& where, std::vector<Vec2> pts) {
   for (const Vec2& p : pts)
     if (!p.finite()) rd.fail(where, "has a coordinate that is not a finite number");
@@ -63,6 +41,17 @@ Ring cleanRing(const Reading& rd, const std::string& where, std::vector<Vec2> pt
                                r.size() == 1 ? "" : "s"));
   return r;
 }
+
+}  // namespace coastline_detail
+
+namespace {
+
+namespace bg = boost::geometry;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPoly = bg::model::polygon<BPoint>;  // clockwise, closed
+using BMulti = bg::model::multi_polygon<BPoly>;
+using BBox = bg::model::box<BPoint>;
+using namespace coastline_detail;
 
 // ---------------------------------------------------------------------------------------------
 // Shapefiles
