@@ -16,6 +16,10 @@ option(USVPLAN_BUILD_BENCH "Build the benchmarks" ON)
 option(USVPLAN_WITH_OMPL "Build the OMPL peer planners" ON)
 option(USVPLAN_WITH_PYTHON "Build the Python module (needs pybind11)" ON)
 option(USVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# GDAL/OGR (Debian libgdal-dev) reads S-57 electronic charts as coastlines (src/io/ogr_coastline.cpp).
+# AUTO: use it when find_package(GDAL) finds it; ON: required; OFF: never (S-57 files are refused).
+set(USVPLAN_WITH_GDAL AUTO CACHE STRING "Read S-57 charts with GDAL: AUTO (if found), ON (required) or OFF")
+set_property(CACHE USVPLAN_WITH_GDAL PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 
@@ -38,6 +42,25 @@ endif()
 find_path(SHAPELIB_INCLUDE_DIR shapefil.h REQUIRED)
 find_library(SHAPELIB_LIBRARY shp REQUIRED)
 find_package(Threads REQUIRED)
+string(TOUPPER "${USVPLAN_WITH_GDAL}" USVPLAN_WITH_GDAL_MODE)
+if(USVPLAN_WITH_GDAL_MODE STREQUAL "AUTO")
+  find_package(GDAL QUIET)
+elseif(USVPLAN_WITH_GDAL_MODE MATCHES "^(ON|YES|TRUE|Y|1)$")
+  find_package(GDAL)
+  if(NOT GDAL_FOUND)
+    message(FATAL_ERROR "USVPLAN_WITH_GDAL=ON but GDAL was not found. On Debian: apt-get install libgdal-dev "
+                        "(or run scripts/install-deps.sh), or configure with -DUSVPLAN_WITH_GDAL=OFF")
+  endif()
+elseif(NOT USVPLAN_WITH_GDAL_MODE MATCHES "^(OFF|NO|FALSE|N|0|IGNORE|NOTFOUND)$")
+  message(FATAL_ERROR "USVPLAN_WITH_GDAL must be AUTO, ON or OFF, not '${USVPLAN_WITH_GDAL}'")
+endif()
+if(GDAL_FOUND AND NOT USVPLAN_WITH_GDAL_MODE MATCHES "^(OFF|NO|FALSE|N|0|IGNORE|NOTFOUND)$")
+  set(USVPLAN_HAVE_GDAL ON)
+  message(STATUS "S-57 charts: with GDAL ${GDAL_VERSION}")
+else()
+  set(USVPLAN_HAVE_GDAL OFF)
+  message(STATUS "S-57 charts: without GDAL (USVPLAN_WITH_GDAL=${USVPLAN_WITH_GDAL}; Debian package libgdal-dev)")
+endif()
 
 # Warnings and sanitizers apply to our own targets only.
 add_library(usvplan_options INTERFACE)
@@ -69,6 +92,9 @@ file(GLOB_RECURSE USVPLAN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.
 if(NOT USVPLAN_WITH_OMPL)
   list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/global/ompl_.*\\.cpp$")
 endif()
+if(NOT USVPLAN_HAVE_GDAL)
+  list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/io/ogr_.*\\.cpp$")
+endif()
 add_library(usvplan ${USVPLAN_SOURCES})
 add_library(usvplan::usvplan ALIAS usvplan)
 target_include_directories(usvplan PUBLIC
@@ -87,6 +113,11 @@ if(USVPLAN_WITH_OMPL)
   target_include_directories(usvplan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
   target_link_libraries(usvplan PRIVATE ompl)
   target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_OMPL=1)
+endif()
+
+if(USVPLAN_HAVE_GDAL)
+  target_link_libraries(usvplan PRIVATE GDAL::GDAL)
+  target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_GDAL=1)
 endif()
 
 # The command-line program.

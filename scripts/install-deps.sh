@@ -15,6 +15,9 @@ PACKAGES=(
   libnlopt-dev
   # real data: NetCDF currents (ncgen makes test files), Shapefiles, projections, GSHHS coast
   libnetcdf-dev netcdf-bin libshp-dev libproj-dev proj-data python-cartopy-data
+  # optional S-57 support (electronic charts through GDAL/OGR; USVPLAN_WITH_GDAL=AUTO uses it when
+  # present): the build works without them, but CI installs them so the GDAL path gets tested
+  libgdal-dev gdal-bin
   # OMPL: benchmark peer
   libompl-dev
   # tests and benchmarks

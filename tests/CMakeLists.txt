@@ -2,8 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test file per module (test_<module>.cpp); all link into one binary so adding a test is adding a file.
 file(GLOB USVPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The S-57 tests write their charts with GDAL's S57 driver: built only when GDAL is in.
+if(NOT USVPLAN_HAVE_GDAL)
+  list(FILTER USVPLAN_TEST_SOURCES EXCLUDE REGEX ".*/test_ogr_.*\\.cpp$")
+endif()
 add_executable(usvplan_tests ${USVPLAN_TEST_SOURCES})
 target_link_libraries(usvplan_tests PRIVATE usvplan GTest::gtest_main usvplan_options)
+if(USVPLAN_HAVE_GDAL)
+  target_link_libraries(usvplan_tests PRIVATE GDAL::GDAL)
+endif()
 target_compile_definitions(usvplan_tests PRIVATE
   USVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   USVPLAN_CLI="$<TARGET_FILE:usvplan_cli>")
