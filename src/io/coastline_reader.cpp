@@ -3,6 +3,7 @@
 #include <shapefil.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -42,7 +43,21 @@ Ring cleanRing(const Reading& rd, const std::string& where, std::vector<Vec2> pt
   return r;
 }
 
+#ifndef USVPLAN_HAVE_GDAL
+// A build without GDAL: S-57 cells are refused (ogr_coastline.cpp has the real ones).
+void readS57(Reading& rd, const std::filesystem::path&, const std::string&) { rd.fail("", s57NeedsGdalMessage()); }
+bool isS57(const std::filesystem::path&) { return false; }
+#endif
+
 }  // namespace coastline_detail
+
+#ifndef USVPLAN_HAVE_GDAL
+std::string s57Support() { return {}; }
+#endif
+
+std::string s57NeedsGdalMessage() {
+  return "S-57 charts need a build with GDAL (cmake -DUSVPLAN_WITH_GDAL=ON; Debian package libgdal-dev)";
+}
 
 namespace {
 
@@ -278,20 +293,30 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
   rd.file = file_in.string();
   rd.units = options.units;
   std::filesystem::path file = file_in;
-  if (std::filesystem::is_directory(file)) {
+  const bool folder = std::filesystem::is_directory(file);
+  if (folder) {
     if (options.layer.empty()) rd.fail("", "is a folder: name the shapefile in it with layer: NAME");
     file = file / (options.layer + ".shp");
     rd.file = file.string();
     if (!std::filesystem::exists(file)) rd.fail("layer", fmt::format("no shapefile '{}' in the folder", options.layer));
-  } else if (!options.layer.empty()) {
-    rd.fail("layer", "applies to a folder of shapefiles only");
   }
   if (!std::filesystem::exists(file)) rd.fail("", "file not found");
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".shp") readShapefile(rd, file);
-  else if (ext == ".geojson" || ext == ".json") readGeoJson(rd, file);
-  else rd.fail("", fmt::format("unknown coastline format '{}' (expected .shp, .geojson or .json)", ext));
+  const bool shp = ext == ".shp", geojson = ext == ".geojson" || ext == ".json";
+  // S-57: a base cell (.000), or any other name GDAL's S57 driver recognises. An update cell
+  // (.001, .002, ...) alone has no geometry to speak of: GDAL applies it when reading the base.
+  const bool numbered = ext.size() == 4 && std::all_of(ext.begin() + 1, ext.end(), [](unsigned char c) { return std::isdigit(c); });
+  const bool s57 = ext == ".000" || (!shp && !geojson && !folder && isS57(file));
+  if (s57 && numbered && ext != ".000")
+    rd.fail("", fmt::format("is an S-57 update cell ({}): give the base cell (.000); the updates beside it are applied "
+                            "when it is read",
+                            ext));
+  if (!options.layer.empty() && !folder && !s57) rd.fail("layer", "applies to a folder of shapefiles or an S-57 chart only");
+  if (shp) readShapefile(rd, file);
+  else if (geojson) readGeoJson(rd, file);
+  else if (s57) readS57(rd, file, options.layer);
+  else rd.fail("", fmt::format("unknown coastline format '{}' (expected .shp, .geojson, .json or an S-57 chart .000)", ext));
 
   const bool degrees = rd.units == CoordinateUnits::Degrees;
   if (degrees && !projection) rd.fail("", "is in longitude/latitude: the scenario needs origin: {lat, lon} to place it");
@@ -301,6 +326,7 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
   // In degrees, a first cut to a longitude/latitude window around the bounds keeps far-away
   // land (a continent) out of the projection; the exact cut happens in metres.
   BBox geo_window;
+  GeoBox bounds_geo;  // the bounds' image in longitude/latitude
   double geo_step = 0.0;
   if (degrees) {
     double lo_lon = std::numeric_limits<double>::infinity(), hi_lon = -lo_lon, lo_lat = lo_lon, hi_lat = -lo_lon;
@@ -315,6 +341,7 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
         lo_lat = std::min(lo_lat, g.lat), hi_lat = std::max(hi_lat, g.lat);
       }
     }
+    bounds_geo = {lo_lon, lo_lat, hi_lon, hi_lat};
     const double pad_lon = 0.1 * (hi_lon - lo_lon) + 0.01, pad_lat = 0.1 * (hi_lat - lo_lat) + 0.01;
     geo_window = BBox(BPoint(lo_lon - pad_lon, std::max(-90.0, lo_lat - pad_lat)),
                       BPoint(hi_lon + pad_lon, std::min(90.0, hi_lat + pad_lat)));
@@ -369,6 +396,21 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
       ++kept_sources;
       holes += sp.holes;
     }
+  }
+  if (out.land.empty() && degrees && rd.coverage) {
+    // Nothing reached the bounds: tell open water from the wrong file (or the wrong origin).
+    const GeoBox& c = *rd.coverage;
+    bool meets = false;
+    for (double shift : {0.0, -360.0, 360.0})
+      meets |= c.hi_lon + shift >= bounds_geo.lo_lon && c.lo_lon + shift <= bounds_geo.hi_lon &&
+               c.hi_lat >= bounds_geo.lo_lat && c.lo_lat <= bounds_geo.hi_lat;
+    if (!meets)
+      rd.fail("", fmt::format("covers longitude {:.4f} to {:.4f}, latitude {:.4f} to {:.4f}, which misses the bounds "
+                              "(longitude {:.4f} to {:.4f}, latitude {:.4f} to {:.4f}): no polygon reaches them. "
+                              "Another chart, or is origin right?",
+                              c.lo_lon, c.hi_lon, c.lo_lat, c.hi_lat, bounds_geo.lo_lon, bounds_geo.hi_lon,
+                              bounds_geo.lo_lat, bounds_geo.hi_lat));
+    rd.notes.push_back(fmt::format("coastline {}: no land inside the bounds: the file covers them with open water", rd.file));
   }
   out.notes = std::move(rd.notes);
   out.notes.push_back(fmt::format("coastline {}: {} of {} land outlines reach the bounds: {} polygon{} inside, {} → {} "

@@ -1,13 +1,16 @@
 #pragma once
-// Coastlines (land polygons) from ESRI Shapefiles (shapelib) and GeoJSON (RFC 7946) → islands
-// in the scenario frame: clipped to the bounds, simplified (Douglas–Peucker) and with holes
-// dropped. See docs/real-data.md.
+// Coastlines (land polygons) from ESRI Shapefiles (shapelib), GeoJSON (RFC 7946) and, in a
+// build with GDAL (USVPLAN_WITH_GDAL), S-57 electronic navigational charts (layer LNDARE) →
+// islands in the scenario frame: clipped to the bounds, simplified (Douglas–Peucker) and with
+// holes dropped. See docs/real-data.md.
 //
 // Rings: Polygon and MultiPolygon (GeoJSON), polygon shapes (Shapefile) give land with their
 // first / clockwise rings as outlines and the others as holes; closed LineStrings and arcs are
 // taken as land outlines too (Natural Earth style coastlines); an open line cannot tell land
-// from sea and is refused. Coordinates are longitude/latitude (projected through the
-// scenario's origin) or, when asked, already scenario metres.
+// from sea and is refused. S-57: the Polygon and MultiPolygon features of the layer are land
+// (exterior rings as outlines, holes dropped); its points and lines are skipped with a note.
+// Coordinates are longitude/latitude (projected through the scenario's origin) or, when asked,
+// already scenario metres.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,6 +34,7 @@ struct CoastlineOptions {
   /// Douglas–Peucker tolerance (m). Negative = automatic: 0.1% of the bounds' diagonal. 0 = off.
   double tolerance{-1};
   /// When the file is a folder of shapefiles (OGR's convention), the one to read: "GSHHS_c_L1".
+  /// For an S-57 chart, the object class (OGR layer) to read; empty means "LNDARE".
   std::string layer;
   CoordinateUnits units{CoordinateUnits::Auto};
 };
@@ -40,10 +44,18 @@ struct Coastline {
   std::vector<std::string> notes;  ///< one line each: what was read, clipped, simplified, dropped
 };
 
-/// Reads `file` (.shp, .geojson or .json; or a folder with options.layer). `projection` is
-/// required for coordinates in degrees. Bad input is refused with InputError naming the file
-/// and the feature (`features[3]`, `record 12 part 0`).
+/// Reads `file` (.shp, .geojson or .json; or a folder with options.layer; or an S-57 cell,
+/// .000, in a build with GDAL). `projection` is required for coordinates in degrees. Bad input
+/// is refused with InputError naming the file and the feature (`features[3]`,
+/// `record 12 part 0`, `LNDARE feature 7`).
 Coastline readCoastline(const std::filesystem::path& file, const Bounds& bounds,
                         const std::optional<LocalProjection>& projection, const CoastlineOptions& options = {});
+
+/// "GDAL 3.6.2" (the GDAL release in use) when this build reads S-57 charts; empty when it was
+/// built without GDAL (cmake -DUSVPLAN_WITH_GDAL=OFF, or AUTO without libgdal-dev).
+std::string s57Support();
+
+/// Why a build without GDAL refuses an S-57 chart (the InputError's problem text).
+std::string s57NeedsGdalMessage();
 
 }  // namespace usvplan
