@@ -540,6 +540,27 @@ TEST(CoastlineReader, ShapefileInMetresIsSimplifiedWithinTolerance) {
             std::string::npos);
 }
 
+TEST(CoastlineReader, S57NeedsGdalMessage) {
+  // The refusal a build without GDAL gives an S-57 chart names the build option and the package.
+  EXPECT_EQ(s57NeedsGdalMessage(),
+            "S-57 charts need a build with GDAL (cmake -DUSVPLAN_WITH_GDAL=ON; Debian package libgdal-dev)");
+#ifdef USVPLAN_HAVE_GDAL
+  EXPECT_EQ(s57Support().rfind("GDAL ", 0), 0u) << s57Support();  // tests/test_ogr_coastline.cpp reads charts
+#else
+  EXPECT_EQ(s57Support(), "");
+  const fs::path chart = scratch() / "chart.000";
+  spit(chart, "an S-57 cell would be ISO 8211");
+  const std::string e = refusal([&] { readCoastline(chart, kArea, LocalProjection(kOslo)); });
+  EXPECT_EQ(e, chart.string() + ": " + s57NeedsGdalMessage());
+#endif
+  // Either way, an unknown format names what is expected.
+  const fs::path other = scratch() / "coast.kml";
+  spit(other, "<kml/>");
+  EXPECT_NE(refusal([&] { readCoastline(other, kArea, LocalProjection(kOslo)); })
+                .find("unknown coastline format '.kml' (expected .shp, .geojson, .json or an S-57 chart .000)"),
+            std::string::npos);
+}
+
 // ---------------------------------------------------------------------------------------------
 // AIS
 
