@@ -22,6 +22,7 @@
 #include "usvplan/env/obstacles.hpp"
 #include "usvplan/io/coastline_reader.hpp"
 #include "usvplan/io/geo.hpp"
+#include "test_support.hpp"
 #include "usvplan/io/scenario_loader.hpp"
 
 namespace usvplan {
@@ -32,23 +33,9 @@ namespace fs = std::filesystem;
 const GeoOrigin kOslo{59.9, 10.6};
 const Bounds kArea{{-4000, -4000}, {4000, 4000}};
 
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / fmt::format("usvplan-s57-{}-{}-{}", ::getpid(),
-                                                               info->test_suite_name(), info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return test_support::perTestScratch("s57"); }
+using test_support::refusal;
 
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(not refused)";
-}
 
 // ---------------------------------------------------------------------------------------------
 // An S-57 cell writer over GDAL's S57 driver. Positions are {lon, lat} in degrees.

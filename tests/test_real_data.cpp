@@ -21,6 +21,7 @@
 #include "usvplan/io/coastline_reader.hpp"
 #include "usvplan/io/geo.hpp"
 #include "usvplan/io/netcdf_reader.hpp"
+#include "test_support.hpp"
 #include "usvplan/io/scenario_loader.hpp"
 
 namespace usvplan {
@@ -32,15 +33,8 @@ const fs::path kData = fs::path(USVPLAN_SOURCE_DIR) / "tests" / "data" / "real";
 const GeoOrigin kOslo{59.9, 10.6};
 const Bounds kArea{{-4000, -4000}, {4000, 4000}};
 
-/// A fresh scratch folder per test.
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / fmt::format("usvplan-real-{}-{}-{}", ::getpid(),
-                                                               info->test_suite_name(), info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch() { return test_support::perTestScratch("real"); }
+using test_support::refusal;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -68,14 +62,6 @@ fs::path ncgen(const fs::path& dir, const std::string& stem, const std::string& 
   return nc;
 }
 
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(not refused)";
-}
 
 // ---------------------------------------------------------------------------------------------
 // geo: projection and times

@@ -1,0 +1,38 @@
+#pragma once
+// Small helpers the reader tests share: a fresh scratch folder per test, and the message of
+// the InputError a call throws.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "usvplan/core/error.hpp"
+
+namespace usvplan::test_support {
+
+/// An empty folder for the running test: temp/usvplan-<tag>-<pid>-<suite>-<test>.
+inline std::filesystem::path perTestScratch(const std::string& tag) {
+  namespace fs = std::filesystem;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       fmt::format("usvplan-{}-{}-{}-{}", tag, ::getpid(), info->test_suite_name(), info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The InputError message `f` throws, or "(not refused)".
+inline std::string refusal(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(not refused)";
+}
+
+}  // namespace usvplan::test_support
