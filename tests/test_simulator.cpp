@@ -7,6 +7,8 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "usvplan/core/error.hpp"
 #include "usvplan/io/scenario_loader.hpp"
@@ -253,6 +255,17 @@ TEST(SimScene2, ProposedIsCompliantAndPlainDwaIsNot) {
   EXPECT_EQ(types["TS2"], "head-on");
   EXPECT_EQ(types["TS3"], "crossing-give-way");
 
+  // The event log says when the local planner took each duty up and let it go, in order.
+  std::vector<std::string> local_events;
+  for (const SimEvent& e : p.events)
+    if (e.what.rfind("local: ", 0) == 0) local_events.push_back(e.what.substr(7));
+  const std::vector<std::string> duties = {"stand-on TS1", "head-on TS2", "give-way TS3"};
+  std::size_t next = 0;
+  for (const std::string& what : local_events)
+    if (next < duties.size() && what.rfind(duties[next], 0) == 0) ++next;
+  EXPECT_EQ(next, duties.size()) << eventLog(p);
+  EXPECT_EQ(local_events.back(), "no encounter, no dead end") << eventLog(p);
+
   req.local_planner = "dwa";
   const SimResult d = simulate(req);
   int violations = d.collisions;
@@ -263,6 +276,7 @@ TEST(SimScene2, ProposedIsCompliantAndPlainDwaIsNot) {
   const SimResult n = simulate(req);
   EXPECT_EQ(n.collisions, 3);  // every ship is on an exact collision course with the plan
   for (const EncounterRecord& e : n.encounters) EXPECT_FALSE(e.compliant) << e.ship;
+  for (const SimEvent& e : n.events) EXPECT_NE(e.what.rfind("local: ", 0), 0u) << e.what;  // `none` has no notes
 }
 
 // A goal abeam, closer than the turning circle allows a direct approach: the DWA planners used

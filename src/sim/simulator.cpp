@@ -200,6 +200,7 @@ SimResult simulate(const SimRequest& request) {
   res.trajectory.push_back({0.0, own.position.x, own.position.y, own.heading, own.u, own.r});
   std::vector<ShipState> ships_now = shipsAt(sc.ships, 0.0);
   long last_progress = -1;
+  std::string last_local_note;
 
   for (long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -272,6 +273,12 @@ SimResult simulate(const SimRequest& request) {
       const Stopwatch sw;
       decision = local->decide(ctx);
       res.local_compute_time += sw.cpu();
+    }
+    // The local planner's note (encounters latched, constraints relaxed under Rule 2(b), dead
+    // ends) into the event log whenever it changes: the log then says why the vessel turned.
+    if (decision.note != last_local_note) {
+      res.events.push_back({t, "local: " + (decision.note.empty() ? std::string("no encounter, no dead end") : decision.note)});
+      last_local_note = decision.note;
     }
 
     // --- the vessel in the live current ---

@@ -44,7 +44,8 @@ struct CollisionEvent {
   Vec2 position;
 };
 
-/// One line of the run's event log: replans (and why), failed replans, collisions, arrival.
+/// One line of the run's event log: replans (and why), failed replans, collisions, arrival,
+/// and the local planner's note whenever it changes ("local: give-way TS3").
 struct SimEvent {
   double t{0};
   std::string what;
