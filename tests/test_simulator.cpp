@@ -234,6 +234,26 @@ TEST(SimLoop, Scene3ReplansOnTheLiveFieldAndIsDeterministic) {
 
 // Issue 6's scene-2 claim: the proposed local planner passes the three threat ships without a
 // collision and lawfully (each ship gets the type its geometry says), plain DWA does not.
+TEST(SimScene3, ReplansRefineTheRouteTheyAreGiven) {
+  // Every replan on the live field is warm-started from the rest of the route: even with a
+  // budget of one iteration (which could not reach a goal a kilometre away from scratch) each
+  // one succeeds, and the run arrives.
+  Scenario s = scene("scene3-dynamic.yaml");
+  s.params.replan_iterations = 1;
+  SimRequest req;
+  req.scenario = &s;
+  req.local_planner = "none";
+  const SimResult r = simulate(req);
+  ASSERT_TRUE(r.reached_goal) << r.message;
+  EXPECT_GE(r.replans, 20) << eventLog(r);
+  EXPECT_EQ(r.failed_replans, 0) << eventLog(r);
+  // The same one-iteration budget from scratch finds nothing.
+  PlanRequest cold = PlanRequest::fromScenario(s);
+  cold.budget.iterations = 1;
+  Rng rng(1);
+  EXPECT_FALSE(makeGlobalPlanner("coc-rrtstar", s.params)->plan(cold, rng).feasible);
+}
+
 TEST(SimScene2, ProposedIsCompliantAndPlainDwaIsNot) {
   const Scenario s = scene("scene2-ships.yaml");
   SimRequest req;

@@ -87,11 +87,9 @@ TimeVaryingEddyField::TimeVaryingEddyField(std::vector<Eddy> home, Vec2 uniform,
   // The epochs of the first kTableHorizon seconds, drawn once: a leg's sub-steps and a DWA
   // rollout query the same epoch thousands of times, and redrawing it each time (hashes,
   // sincos, hypot) was half of scene 3's simulation time. Later (or negative) times draw.
-  if (!home_.empty() && v_.period > 0.0) {
-    const double wanted = std::ceil(kTableHorizon / v_.period);
-    const double fit = static_cast<double>(kMaxTableEddies / home_.size());
-    table_epochs_ = static_cast<std::size_t>(std::max(0.0, std::min({wanted, fit, 1e9})));
-  }
+  if (!home_.empty() && v_.period > 0.0)
+    table_epochs_ = static_cast<std::size_t>(
+        std::min(std::ceil(kTableHorizon / v_.period), static_cast<double>(kMaxTableEddies / home_.size())));
   table_.reserve(table_epochs_ * home_.size());
   for (std::size_t k = 0; k < table_epochs_; ++k)
     for (std::size_t i = 0; i < home_.size(); ++i) table_.push_back(drawEddy(i, static_cast<std::int64_t>(k)));

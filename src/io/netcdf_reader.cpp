@@ -810,9 +810,7 @@ NetcdfCurrent readNetcdfCurrent(const std::filesystem::path& file, const NetcdfC
           const std::size_t sj = ay.reversed ? wy.count - 1 - j : j;
           const double r = raw[tk * st + sj * sy + si * sx];
           const double val = p.missing(r) ? std::numeric_limits<double>::quiet_NaN() : p.apply(r) * speed_unit[k];
-          if (!std::isnan(val) && !std::isfinite(val))
-            nc.fail(nc.varName(var), fmt::format("value {} is not finite after scale_factor/add_offset", r));
-          if (std::fabs(val) > kMaxSeaWaterSpeed)
+          if (std::fabs(val) > kMaxSeaWaterSpeed)  // infinity too; NaN (land) compares false
             nc.fail(nc.varName(var),
                     fmt::format("value {} unpacks to {:.6g} m/s, beyond any sea-water velocity (limit {} m/s): "
                                 "check units, scale_factor and add_offset",

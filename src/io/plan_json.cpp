@@ -10,6 +10,12 @@ nlohmann::json numberOrNull(double x) { return std::isfinite(x) ? nlohmann::json
 
 nlohmann::json pointToJson(Vec2 p) { return nlohmann::json::array({numberOrNull(p.x), numberOrNull(p.y)}); }
 
+nlohmann::json geoPathToJson(const LocalProjection& projection, const std::vector<Vec2>& path) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const LatLon& g : projection.toLatLon(path)) out.push_back(nlohmann::json::array({numberOrNull(g.lat), numberOrNull(g.lon)}));
+  return out;
+}
+
 nlohmann::json planResultToJson(const PlanResult& r, const PlanJsonOptions& options) {
   nlohmann::json path = nlohmann::json::array();
   for (const Vec2& p : r.path) path.push_back(pointToJson(p));
@@ -17,12 +23,7 @@ nlohmann::json planResultToJson(const PlanResult& r, const PlanJsonOptions& opti
   j["planner"] = r.planner;
   j["feasible"] = r.feasible;
   j["path"] = std::move(path);
-  if (options.origin) {
-    nlohmann::json geo = nlohmann::json::array();
-    for (const LatLon& g : LocalProjection(*options.origin).toLatLon(r.path))
-      geo.push_back(nlohmann::json::array({numberOrNull(g.lat), numberOrNull(g.lon)}));
-    j["path_geo"] = std::move(geo);
-  }
+  if (options.origin) j["path_geo"] = geoPathToJson(LocalProjection(*options.origin), r.path);
   j["path_length"] = numberOrNull(r.path_length);
   j["sailing_time"] = numberOrNull(r.sailing_time);
   if (options.timings) j["compute_time"] = numberOrNull(r.compute_time);

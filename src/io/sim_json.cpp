@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "usvplan/io/geo.hpp"
+#include "usvplan/io/plan_json.hpp"
 
 namespace usvplan {
 
@@ -19,10 +20,11 @@ nlohmann::json pathJson(const std::vector<Vec2>& path) {
   return out;
 }
 
-nlohmann::json geoPathJson(const LocalProjection& proj, const std::vector<Vec2>& path) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const LatLon& g : proj.toLatLon(path)) out.push_back({finiteOrNull(g.lat), finiteOrNull(g.lon)});
-  return out;
+std::vector<Vec2> trackPositions(const SimResult& r) {
+  std::vector<Vec2> track;
+  track.reserve(r.trajectory.size());
+  for (const TrajectorySample& s : r.trajectory) track.push_back({s.x, s.y});
+  return track;
 }
 
 }  // namespace
@@ -97,13 +99,10 @@ nlohmann::json simResultToJson(const SimResult& r, const Scenario* scenario, con
     // The same positions in WGS84 degrees, through the projection the loader used.
     const LocalProjection proj(*scenario->origin);
     j["origin"] = {{"lat", scenario->origin->lat}, {"lon", scenario->origin->lon}};
-    std::vector<Vec2> track;
-    track.reserve(r.trajectory.size());
-    for (const TrajectorySample& s : r.trajectory) track.push_back({s.x, s.y});
-    j["trajectory_geo"] = geoPathJson(proj, track);
-    j["global_path_geo"] = geoPathJson(proj, r.global_paths.empty() ? std::vector<Vec2>{} : r.global_paths.front());
+    j["trajectory_geo"] = geoPathToJson(proj, trackPositions(r));
+    j["global_path_geo"] = geoPathToJson(proj, r.global_paths.empty() ? std::vector<Vec2>{} : r.global_paths.front());
     nlohmann::json geo_paths = nlohmann::json::array();
-    for (const auto& path : r.global_paths) geo_paths.push_back(geoPathJson(proj, path));
+    for (const auto& path : r.global_paths) geo_paths.push_back(geoPathToJson(proj, path));
     j["global_paths_geo"] = std::move(geo_paths);
   }
   return j;
@@ -116,10 +115,7 @@ void writeTrajectoryCsv(const SimResult& r, std::ostream& out, const std::option
       out << fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", s.t, s.x, s.y, s.heading, s.u, s.r);
     return;
   }
-  std::vector<Vec2> track;
-  track.reserve(r.trajectory.size());
-  for (const TrajectorySample& s : r.trajectory) track.push_back({s.x, s.y});
-  const std::vector<LatLon> geo = LocalProjection(*origin).toLatLon(track);
+  const std::vector<LatLon> geo = LocalProjection(*origin).toLatLon(trackPositions(r));
   out << "t,x,y,heading,u,r,lat,lon\n";
   for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
     const TrajectorySample& s = r.trajectory[i];

@@ -5,6 +5,7 @@
 // (an infeasible plan's +inf sailing time) is written as null.
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <vector>
 
 #include "usvplan/global/planner.hpp"
 
@@ -21,6 +22,9 @@ nlohmann::json planResultToJson(const PlanResult& result, const PlanJsonOptions&
 
 /// [x, y].
 nlohmann::json pointToJson(Vec2 p);
+class LocalProjection;
+/// The path in WGS84 degrees through `projection`: [[lat, lon], ...] (non-finite as null).
+nlohmann::json geoPathToJson(const LocalProjection& projection, const std::vector<Vec2>& path);
 /// A finite number, or null.
 nlohmann::json numberOrNull(double x);
 
