@@ -502,6 +502,27 @@ TEST(CoastlineReader, ShapefileWithHoleInDegrees) {
             std::string::npos);
 }
 
+TEST(CoastlineReader, AVertexFarOutsideDoesNotCoarsenTheClip) {
+  // Found by fuzz_shapefile: one vertex 1.5e16 m out left Boost's integer-rescaled clip metres
+  // of resolution, and land came out beyond the bounds. The ring is cut to a margin first.
+  const fs::path f = scratch() / "far.geojson";
+  std::ofstream(f) << R"({"type": "Polygon", "coordinates": [[[-500, -500], [-500, 500], [32.003875732421875, 500],
+      [1.4811128685133824e16, -500.0000000000047], [-31.25, -500], [-500, -500]]]})";
+  CoastlineOptions o;
+  o.units = CoordinateUnits::Metres;
+  o.tolerance = 0;
+  const Coastline c = readCoastline(f, kArea, std::nullopt, o);
+  ASSERT_EQ(c.land.size(), 1u);
+  const double eps = 1e-6 * (kArea.width() + kArea.height());
+  double xmax = -1e9;
+  for (const Vec2& v : c.land[0]) {
+    EXPECT_TRUE(v.x >= kArea.min.x - eps && v.x <= kArea.max.x + eps && v.y >= kArea.min.y - eps &&
+                v.y <= kArea.max.y + eps) << v.x << "," << v.y;
+    xmax = std::max(xmax, v.x);
+  }
+  EXPECT_NEAR(xmax, kArea.max.x, 1e-6);  // the long edge runs out through x = 4000
+}
+
 TEST(CoastlineReader, ShapefileInMetresIsSimplifiedWithinTolerance) {
   const fs::path dir = scratch();
   // A 720-vertex circle of radius 1500 m with a 3 m wobble, plus a square crossing the bounds.

@@ -247,10 +247,46 @@ Ring fromBoost(const BPoly& p) {
   return r;
 }
 
+/// Sutherland–Hodgman against an axis-aligned box, in plain doubles: exact for the part of
+/// the ring inside the box (the box is convex).
+Ring clipToBox(Ring cur, Vec2 lo, Vec2 hi) {
+  for (int side = 0; side < 4 && !cur.empty(); ++side) {
+    const bool along_x = side < 2;
+    const double edge = side == 0 ? lo.x : side == 1 ? hi.x : side == 2 ? lo.y : hi.y;
+    auto inside = [&](Vec2 p) {
+      const double c = along_x ? p.x : p.y;
+      return side % 2 == 0 ? c >= edge : c <= edge;
+    };
+    Ring next;
+    for (std::size_t i = 0; i < cur.size(); ++i) {
+      const Vec2 a = cur[i], b = cur[(i + 1) % cur.size()];
+      const bool ia = inside(a), ib = inside(b);
+      if (ia) next.push_back(a);
+      if (ia != ib) {  // a and b on either side: no division by zero
+        const double t = along_x ? (edge - a.x) / (b.x - a.x) : (edge - a.y) / (b.y - a.y);
+        next.push_back(along_x ? Vec2{edge, a.y + t * (b.y - a.y)} : Vec2{a.x + t * (b.x - a.x), edge});
+      }
+    }
+    cur = std::move(next);
+  }
+  return cur;
+}
+
 BMulti clip(const Reading& rd, const std::string& where, const BPoly& poly, const BBox& box) {
+  // Boost's intersection rescales both inputs to integers over their joint extent: a vertex
+  // 1e16 m out (found by fuzz_shapefile) left it metres of resolution, and clipped land came
+  // out beyond the bounds. Cut the ring to a margin around the box first, in doubles; the
+  // part inside the box is unchanged.
+  const Vec2 lo{box.min_corner().x(), box.min_corner().y()}, hi{box.max_corner().x(), box.max_corner().y()};
+  const double margin = std::max(hi.x - lo.x, hi.y - lo.y);
+  Ring ring;
+  for (const BPoint& q : poly.outer()) ring.push_back({q.x(), q.y()});
+  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+  ring = clipToBox(std::move(ring), lo - Vec2{margin, margin}, hi + Vec2{margin, margin});
   BMulti out;
+  if (ring.size() < 3) return out;
   try {
-    bg::intersection(poly, box, out);
+    bg::intersection(toBoost(ring), box, out);
   } catch (const bg::exception& e) {
     rd.fail(where, fmt::format("cannot be clipped to the bounds ({}): is its ring self-intersecting?", e.what()));
   }
