@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "usvplan/core/error.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
+#include "usvplan/report/mission_json.hpp"
 #include "usvplan/report/plan_json.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/report/sim_json.hpp"
@@ -48,7 +50,25 @@ py::array_t<double> pointsToArray(const std::vector<Vec2>& pts) {
 struct PyPlanResult {
   PlanResult result;
   std::uint64_t seed{0};
+  std::optional<MissionPlan> mission;  ///< with a mission: the order and every leg
 };
+
+/// A mission's legs as a structured array: from, to (names), sailing_time, path_length,
+/// departure_time, arrival_time.
+py::array legsArray(const nlohmann::json& legs) {
+  py::list names, formats;
+  for (const char* n : {"from", "to"}) names.append(n), formats.append("<U32");
+  for (const char* n : {"sailing_time", "path_length", "departure_time", "arrival_time"}) names.append(n), formats.append("<f8");
+  py::dict spec;
+  spec["names"] = names;
+  spec["formats"] = formats;
+  py::list rows;
+  auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::infinity(); };
+  for (const auto& l : legs)
+    rows.append(py::make_tuple(l["from"].get<std::string>(), l["to"].get<std::string>(), number(l["sailing_time"]),
+                               number(l["path_length"]), number(l["departure_time"]), number(l["arrival_time"])));
+  return py::module_::import("numpy").attr("array")(rows, py::dtype::from_args(spec));
+}
 
 struct PySimResult {
   SimResult result;
@@ -281,9 +301,18 @@ Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].
       .def_property_readonly("iterations", [](const PyPlanResult& r) { return r.result.iterations; })
       .def_property_readonly("tree_size", [](const PyPlanResult& r) { return r.result.tree_size; })
       .def_property_readonly("message", [](const PyPlanResult& r) { return r.result.message; })
+      .def_property_readonly("mission", [](const PyPlanResult& r) -> py::object {
+        if (!r.mission) return py::none();
+        return jsonToPython(missionPlanToJson(*r.mission));
+      }, "with a mission: {order, legs, total_time, order_lower_bound, ...} (the JSON's mission); else None")
+      .def_property_readonly("legs", [](const PyPlanResult& r) -> py::object {
+        if (!r.mission) return py::none();
+        return legsArray(missionPlanToJson(*r.mission)["legs"]);
+      }, "with a mission: the legs as a structured array (from, to, sailing_time, path_length, departure_time, arrival_time)")
       .def("to_dict", [](const PyPlanResult& r) {
         nlohmann::json j = planResultToJson(r.result);
         j["seed"] = r.seed;
+        if (r.mission) j["mission"] = missionPlanToJson(*r.mission);
         return jsonToPython(j);
       }, "The same record as `usvplan plan --json`.")
       .def("__repr__", [](const PyPlanResult& r) {
@@ -305,7 +334,12 @@ Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].
         {
           py::gil_scoped_release release;
           Rng rng(seed);
-          out.result = p->plan(request, rng);
+          if (s.mission) {
+            out.mission = planMission(s, *p, request, rng);
+            out.result = out.mission->voyage;
+          } else {
+            out.result = p->plan(request, rng);
+          }
         }
         return out;
       },
@@ -346,6 +380,14 @@ Returns a PlanResult (.path is an (N, 2) array). Raises ValueError for bad input
       .def_property_readonly("global_path", [](const PySimResult& r) {
         return pointsToArray(r.result.global_paths.empty() ? std::vector<Vec2>{} : r.result.global_paths.front());
       }, "the first global plan, (N, 2)")
+      .def_property_readonly("mission", [](const PySimResult& r) -> py::object {
+        if (!r.result.mission) return py::none();
+        return jsonToPython(missionRunToJson(*r.result.mission));
+      }, "with a mission: {order, legs, total_time, targets_reached, ...} as sailed; else None")
+      .def_property_readonly("legs", [](const PySimResult& r) -> py::object {
+        if (!r.result.mission) return py::none();
+        return legsArray(missionRunToJson(*r.result.mission)["legs"]);
+      }, "with a mission: the legs as sailed, a structured array (from, to, sailing_time, path_length, departure_time, arrival_time)")
       .def_property_readonly("encounters", [](const PySimResult& r) {
         return jsonToPython(simResultToJson(r.result, r.scenario.get())["encounters"]);
       }, "a list of dicts: ship, type, cpa, t_cpa, side, compliant, reason")

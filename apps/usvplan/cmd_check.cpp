@@ -119,12 +119,23 @@ Summary summarise(const Scenario& s) {
   if (sum.current.variation && sum.current.variation->peak_hi > s.vessel.speed)
     sum.warnings.push_back(fmt::format("current.variation.peak_speed reaches {} m/s, faster than the vessel's {} m/s",
                                        sum.current.variation->peak_hi, s.vessel.speed));
-  if (sum.line.length <= s.goal.tolerance) sum.warnings.push_back("the start is already within the goal tolerance");
+  if (sum.line.length <= s.goal.tolerance && !(s.mission && s.mission->return_to_start))
+    sum.warnings.push_back("the start is already within the goal tolerance");
   return sum;
 }
 
 json numberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json point(Vec2 p) { return json::array({p.x, p.y}); }
+
+/// The mission as the scenario gives it (null without one).
+json missionJson(const Scenario& s) {
+  if (!s.mission) return nullptr;
+  json targets = json::array();
+  for (const MissionTarget& t : s.mission->targets)
+    targets.push_back({{"name", t.name}, {"position", point(t.position)}, {"tolerance", t.tolerance}, {"dwell", t.dwell}});
+  return {{"targets", targets}, {"order", s.mission->optimise ? "optimise" : "given"},
+          {"return_to_start", s.mission->return_to_start}};
+}
 
 json toJson(const Scenario& s, const Summary& sum) {
   json ships = json::array();
@@ -163,6 +174,7 @@ json toJson(const Scenario& s, const Summary& sum) {
         {"feasible", std::isfinite(sum.line.sailing_time)},
         {"blocked", !sum.line.blocking_islands.empty()},
         {"blocking_islands", sum.line.blocking_islands}}},
+      {"mission", missionJson(s)},
       {"start_utc", s.start_utc ? json(*s.start_utc) : json(nullptr)},
       {"notes", s.notes},
       {"warnings", sum.warnings},
@@ -184,6 +196,14 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
     const ShipSummary& sh = sum.ships[i];
     out << fmt::format("{}{} {:.2f} m/s, radius {} m, {}\n", i == 0 ? "ships     " : "          ", sh.name, sh.speed,
                        sh.radius, sh.constant_velocity ? "constant velocity" : fmt::format("{} waypoints", sh.waypoints));
+  }
+  if (s.mission) {
+    const MissionSpec& m = *s.mission;
+    out << fmt::format("mission   {} targets, order {}, ends {}\n", m.targets.size(), m.optimise ? "optimise" : "given",
+                       m.return_to_start ? "back at the start" : "at the goal");
+    for (const MissionTarget& t : m.targets)
+      out << fmt::format("          {} ({}, {}), tolerance {} m{}\n", t.name, t.position.x, t.position.y, t.tolerance,
+                         t.dwell > 0 ? fmt::format(", dwell {} s", t.dwell) : "");
   }
   const CurrentSummary& c = sum.current;
   std::string kind = c.kind;

@@ -27,6 +27,7 @@
 #include "usvplan/sim/simulator.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
+#include "usvplan/report/mission_json.hpp"
 #include "usvplan/report/plan_json.hpp"
 #include "usvplan/report/plot.hpp"
 #include "usvplan/data/scenario_loader.hpp"
@@ -134,6 +135,19 @@ PlanResult referenceResult(const std::string& scenario_file, const Scenario& s, 
 
 std::string fixed(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "-"; }
 
+/// "coc-rrtstar mission: start -> S2 -> S1 -> goal ...": the order and the voyage's figures.
+std::string missionSummary(const MissionPlan& m) {
+  std::string order = "start";
+  for (std::size_t t : m.order.order) order += " -> " + m.points[t + 1].name;
+  order += m.points.back().name == "goal" ? " -> goal" : " -> start";
+  std::string out = fmt::format("{} mission: {}\n  voyage {} s sailing, {} s with dwells; order by {}", m.voyage.planner,
+                                order, fixed(m.voyage.sailing_time, 2), fixed(m.total_time, 2), m.order.method);
+  if (m.order.optimised)
+    out += fmt::format(" (lattice estimate {} s, lower bound {} s{})", fixed(m.order.estimate, 2),
+                       fixed(m.order.lower_bound, 2), m.order.proven_optimal ? ", proven optimal" : "");
+  return out + "\n";
+}
+
 void printSummary(const Scenario& s, const PlanOptions& o, const std::vector<PlanResult>& results,
                   const std::vector<std::optional<double>>& gaps) {
   std::cout << fmt::format("{}: ({}, {}) -> ({}, {}), seed {}\n", s.name, s.start.position.x, s.start.position.y,
@@ -173,9 +187,17 @@ int runPlan(const PlanOptions& o) {
   request.record_tree = o.tree;
 
   std::vector<PlanResult> results;
+  std::vector<std::optional<MissionPlan>> missions;  // with a mission: each planner's voyage
+  if (scenario.mission && o.gap) throw InputError("", "--gap", "is not measured for missions (one gap per leg would be)");
   for (auto& planner : planners) {
     Rng rng(o.seed);
-    results.push_back(planner->plan(request, rng));
+    if (scenario.mission) {
+      missions.push_back(planMission(scenario, *planner, request, rng));
+      results.push_back(missions.back()->voyage);
+    } else {
+      missions.emplace_back();
+      results.push_back(planner->plan(request, rng));
+    }
   }
 
   std::vector<std::optional<double>> gaps(results.size());
@@ -195,6 +217,7 @@ int runPlan(const PlanOptions& o) {
     jo.timings = !o.no_timings;
     jo.origin = scenario.origin;
     json j = planResultToJson(results[i], jo);
+    if (missions[i]) j["mission"] = missionPlanToJson(*missions[i], jo.timings);
     j["seed"] = o.seed;
     j["scenario"] = scenario.name;
     j["scenario_file"] = o.scenario;
@@ -209,6 +232,8 @@ int runPlan(const PlanOptions& o) {
     std::cout << out.dump(2) << '\n';
   } else {
     printSummary(scenario, o, results, gaps);
+    for (const auto& m : missions)
+      if (m) std::cout << missionSummary(*m);
     if (!o.json.empty()) {
       std::ofstream file(o.json);
       if (!file) throw InputError("", "--json", "cannot open " + o.json + " for writing");
@@ -216,10 +241,19 @@ int runPlan(const PlanOptions& o) {
       if (!file) throw InputError("", "--json", "could not write " + o.json);
     }
   }
-  if (!o.svg.empty() || !o.png.empty()) drawPlanPictures(scenario, results, o.svg, o.png);
-  if (!o.export_file.empty())
-    if (const std::string warning = exportPlanRoute(o.export_file, scenario, results.front()); !warning.empty())
+  if (!o.svg.empty() || !o.png.empty()) {
+    PictureOptions po;
+    if (!missions.empty() && missions.front())  // the first planner's order numbers the targets
+      for (std::size_t t : missions.front()->order.order) po.visit_order.push_back(scenario.mission->targets[t].name);
+    drawPlanPictures(scenario, results, o.svg, o.png, po);
+  }
+  if (!o.export_file.empty()) {
+    std::vector<std::string> order;  // with a mission, the first planner's: its vertices at the targets are named
+    if (!missions.empty() && missions.front())
+      for (std::size_t t : missions.front()->order.order) order.push_back(scenario.mission->targets[t].name);
+    if (const std::string warning = exportPlanRoute(o.export_file, scenario, results.front(), order); !warning.empty())
       std::cerr << warning << '\n';
+  }
 
   int code = 0;
   for (const PlanResult& r : results)

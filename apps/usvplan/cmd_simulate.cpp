@@ -80,6 +80,12 @@ std::string summary(const SimResult& r) {
                    r.path_length, r.sailing_time, r.first_plan.path_length, r.first_plan.sailing_time, r.collisions,
                    r.replans);
   s += fmt::format("  CPU: global {:.3f} s, local {:.3f} s\n", r.global_compute_time, r.local_compute_time);
+  if (r.mission) {
+    std::string order = "start";
+    for (const std::string& n : r.mission->order) order += " -> " + n;
+    s += fmt::format("  mission: {} ({} of {} targets reached; {} s with dwells)\n", order, r.mission->targets_reached,
+                     r.mission->order.size(), std::isfinite(r.mission->total_time) ? fmt::format("{:.2f}", r.mission->total_time) : "-");
+  }
   for (const CollisionEvent& e : r.collision_events)
     s +=
         fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);

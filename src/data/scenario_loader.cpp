@@ -27,6 +27,7 @@
 #include "usvplan/core/registry.hpp"
 #include "usvplan/data/ais_reader.hpp"
 #include "usvplan/data/coastline_reader.hpp"
+#include "usvplan/data/gpx_reader.hpp"
 #include "usvplan/data/geo.hpp"
 #include "usvplan/data/netcdf_reader.hpp"
 #include "usvplan/local/critics.hpp"
@@ -427,6 +428,8 @@ struct Draft {
   std::vector<Polygon> islands;
   std::vector<Where> island_where;
   std::vector<Where> ship_name_where;
+  std::vector<Where> target_where;  ///< mission.targets[i] (or the GPX file's point)
+  bool has_goal{false};
 };
 
 Bounds readBounds(const Value& v) {
@@ -658,6 +661,70 @@ void readLocalPlanners(const Value& v, std::vector<LocalPlannerDefinition>& out)
   }
 }
 
+/// `mission:` targets in metres, or in degrees with the scenario's origin, or from a GPX file's
+/// route points (else its waypoints), names kept (docs/scenario-format.md, "mission").
+void readMission(const Value& v, const Ctx& ctx, Draft& d) {
+  const MapReader m = v.map({"targets", "targets_file", "order", "return_to_start"});
+  MissionSpec spec;
+  if (auto x = m.get("order")) spec.optimise = x->choice({"given", "optimise"}) == "optimise";
+  if (auto x = m.get("return_to_start")) {
+    if (!x->node().IsScalar() || (x->node().Scalar() != "true" && x->node().Scalar() != "false"))
+      x->fail("expected true or false");
+    spec.return_to_start = x->node().Scalar() == "true";
+  }
+  const auto list = m.get("targets");
+  const auto file = m.get("targets_file");
+  if (list && file) file->fail("give targets or targets_file, not both");
+  if (!list && !file) v.fail("a mission needs targets (or targets_file)");
+  const double default_tolerance = d.s.goal.tolerance;
+  if (list) {
+    for (const Value& item : list->items()) {
+      const MapReader t = item.map({"name", "position", "lat", "lon", "tolerance", "dwell"});
+      MissionTarget target;
+      target.name = t.has("name") ? t.get("name")->text() : fmt::format("T{}", spec.targets.size() + 1);
+      if (target.name.empty()) t.get("name")->fail("must not be empty");
+      const auto pos = t.get("position");
+      const auto lat = t.get("lat"), lon = t.get("lon");
+      if (pos && (lat || lon)) pos->fail("give position or lat/lon, not both");
+      if (pos) {
+        target.position = pos->point();
+        d.target_where.push_back(pos->where());
+      } else {
+        if (!lat || !lon) item.fail("needs position: [x, y], or lat and lon");
+        if (!d.s.origin) lat->fail("latitude/longitude need the scenario's origin: {lat, lon}");
+        target.position = LocalProjection(*d.s.origin).toLocal({lat->inRange(-90, 90), lon->inRange(-180, 180)});
+        d.target_where.push_back(lat->where());
+      }
+      target.tolerance = t.has("tolerance") ? t.get("tolerance")->positive() : default_tolerance;
+      if (auto x = t.get("dwell")) target.dwell = x->nonNegative();
+      spec.targets.push_back(std::move(target));
+    }
+  } else {
+    if (!d.s.origin) file->fail("a GPX file's stations are latitude/longitude: the scenario needs origin: {lat, lon}");
+    fs::path path = file->text();
+    if (path.is_relative()) path = ctx.base_dir / path;  // as every file a scenario names
+    std::vector<NamedPosition> stations;
+    try {
+      stations = readGpxStations(path);
+    } catch (const InputError& e) {
+      file->fail(e.what());
+    }
+    const LocalProjection proj(*d.s.origin);
+    for (const NamedPosition& st : stations) {
+      spec.targets.push_back({st.name, proj.toLocal(st.position), default_tolerance, 0.0});
+      d.target_where.push_back(Where{file->path() + " (" + st.name + ")", file->where().line});
+    }
+  }
+  if (spec.targets.empty()) v.fail("a mission needs at least one target");
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < spec.targets.size(); ++i)
+    if (!seen.emplace(spec.targets[i].name, i).second)
+      failAt(ctx, d.target_where[i], fmt::format("duplicate target name \"{}\"", spec.targets[i].name));
+  if (spec.return_to_start && d.has_goal)
+    failAt(ctx, d.goal_where, "with mission.return_to_start: true the voyage ends at the start: leave goal out");
+  d.s.mission = std::move(spec);
+}
+
 // ---------------------------------------------------------------------------------------------
 // 4. REAL-DATA HOOK: the one place where gridded currents (`current.grid`), coastlines
 // (`coastlines`) and AIS tracks (`ais`) enter a scenario. It runs after every other section
@@ -807,7 +874,13 @@ Scenario finish(Draft& d, const Ctx& ctx) {
   s.inflated_islands = s.islands.inflated(s.inflation);
   checkPlacement(ctx, d, s.start.position, d.start_where);
   checkPlacement(ctx, d, s.goal.position, d.goal_where);
-  s.start.heading = d.start_heading ? *d.start_heading : (s.goal.position - s.start.position).angle();
+  if (s.mission)
+    for (std::size_t i = 0; i < s.mission->targets.size(); ++i)
+      checkPlacement(ctx, d, s.mission->targets[i].position, d.target_where[i]);
+  // Without a heading, the bearing of the first point to make for (the first listed target of a
+  // mission; the goal otherwise).
+  const Vec2 first = s.mission ? s.mission->targets.front().position : s.goal.position;
+  s.start.heading = d.start_heading ? *d.start_heading : (first - s.start.position).angle();
   std::map<std::string, std::size_t> first_with_name;
   for (std::size_t i = 0; i < s.ships.size(); ++i) {
     const auto [it, fresh] = first_with_name.emplace(s.ships[i].name, i);
@@ -822,7 +895,7 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   const Value root(ctx, root_node, Where{"", -1});
   if (!root_node.IsMap()) root.fail("expected a mapping of scenario keys at the top level, got " + describe(root_node));
   const MapReader m = root.map({"format", "name", "description", "bounds", "start", "goal", "vessel", "current",
-                                "obstacles", "ships", "origin", "planner", "local_planners", "coastlines", "ais"},
+                                "obstacles", "ships", "origin", "planner", "local_planners", "mission", "coastlines", "ais"},
                                /*check_unknown=*/false);
   // The format comes first: a newer file's keys are unknown to us because of its format.
   const Value format = m.need("format");
@@ -837,7 +910,20 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   if (auto x = m.get("description")) d.s.description = x->text();
   d.s.bounds = readBounds(m.need("bounds"));
   readStart(m.need("start"), d);
-  readGoal(m.need("goal"), d);
+  // The goal may be left out when the mission returns to the start (checked in readMission).
+  const auto mission = m.get("mission");
+  const bool returns = mission && mission->node().IsMap() && mission->node()["return_to_start"] &&
+                       mission->node()["return_to_start"].IsScalar() &&
+                       mission->node()["return_to_start"].Scalar() == "true";
+  if (auto g = m.get("goal")) {
+    readGoal(*g, d);
+    d.has_goal = true;
+  } else if (!returns) {
+    (void)m.need("goal");
+  } else {
+    d.s.goal.position = d.s.start.position;
+    d.goal_where = d.start_where;
+  }
   readVessel(m.need("vessel"), d.s.vessel);
   RealDataKeys real;
   if (auto x = m.get("current")) readCurrent(*x, d, real.grid);
@@ -846,6 +932,7 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   if (auto x = m.get("origin")) d.s.origin = readOrigin(*x);
   if (auto x = m.get("planner")) readPlanner(*x, d.s.params);
   if (auto x = m.get("local_planners")) readLocalPlanners(*x, d.s.local_planners);
+  if (mission) readMission(*mission, ctx, d);
   real.coastlines = m.get("coastlines");
   real.ais = m.get("ais");
   loadRealData(real, ctx, d);

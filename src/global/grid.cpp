@@ -355,6 +355,85 @@ SearchOutcome latticeSearch(const PlanRequest& req, Lattice& L, const SearchSpec
   return out;
 }
 
+std::vector<double> latticeTimesFrom(const Scenario& s, Lattice& L, const std::vector<LatticeMove>& moves, Vec2 from,
+                                     double t0, const std::vector<Vec2>& targets) {
+  const CurrentField& field = *s.current;
+  const ObstacleMap& obstacles = s.inflated_islands;
+  const double speed = s.vessel.speed;
+  double reach = 0.0;
+  for (const LatticeMove& m : moves) reach = std::max(reach, m.length);
+  L.prepareReach(reach);
+  const double connect = std::max(reach, L.h());
+  const int n = L.cells();
+  const int r = static_cast<int>(std::ceil(connect / L.h())) + 1;
+  // The free centres that join a point, with the leg's length (start side and target side alike).
+  auto joining = [&](Vec2 p, auto&& visit) {
+    const int c0 = L.cellOf(p), cx = c0 % L.nx(), cy = c0 / L.nx();
+    for (int iy = std::max(0, cy - r); iy <= std::min(L.ny() - 1, cy + r); ++iy)
+      for (int ix = std::max(0, cx - r); ix <= std::min(L.nx() - 1, cx + r); ++ix) {
+        const int v = iy * L.nx() + ix;
+        if (L.free(v) && distance(p, L.centre(ix, iy)) <= connect) visit(v, L.centre(ix, iy));
+      }
+  };
+
+  std::vector<double> out(targets.size(), kInfinity);
+  std::vector<double> g(static_cast<std::size_t>(n), kInfinity);
+  std::vector<char> settled(static_cast<std::size_t>(n), 0);
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, HeapOrder> open;
+  joining(from, [&](int v, Vec2 pv) {
+    const double c = legTime(field, from, pv, speed, t0);
+    if (std::isfinite(c) && c < g[static_cast<std::size_t>(v)] && obstacles.segmentFree(from, pv)) {
+      g[static_cast<std::size_t>(v)] = c;
+      open.push({c, c, v});
+    }
+  });
+  // Each target waits for the centres that join it; the search ends when all are settled.
+  std::vector<std::vector<int>> waiting(static_cast<std::size_t>(n));
+  std::size_t pending = 0;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const Vec2 q = targets[k];
+    if (distance(from, q) <= 1e-9) {
+      out[k] = 0.0;
+      continue;
+    }
+    if (distance(from, q) <= connect && obstacles.segmentFree(from, q)) out[k] = legTime(field, from, q, speed, t0);
+    joining(q, [&](int v, Vec2) {
+      waiting[static_cast<std::size_t>(v)].push_back(static_cast<int>(k));
+      ++pending;
+    });
+  }
+  while (!open.empty() && pending > 0) {
+    const HeapEntry e = open.top();
+    open.pop();
+    const int u = e.node;
+    if (settled[static_cast<std::size_t>(u)] || e.g > g[static_cast<std::size_t>(u)]) continue;
+    settled[static_cast<std::size_t>(u)] = 1;
+    const double gu = g[static_cast<std::size_t>(u)];
+    const Vec2 pu = L.centre(u);
+    for (int k : waiting[static_cast<std::size_t>(u)]) {
+      --pending;
+      const Vec2 q = targets[static_cast<std::size_t>(k)];
+      const double c = legTime(field, pu, q, speed, t0 + gu);
+      if (std::isfinite(c) && gu + c < out[static_cast<std::size_t>(k)] && obstacles.segmentFree(pu, q))
+        out[static_cast<std::size_t>(k)] = gu + c;
+    }
+    const int ix = u % L.nx(), iy = u / L.nx();
+    const bool open_cell = L.open(u);
+    for (const LatticeMove& m : moves) {
+      const int jx = ix + m.di, jy = iy + m.dj;
+      if (jx < 0 || jy < 0 || jx >= L.nx() || jy >= L.ny()) continue;
+      const int v = jy * L.nx() + jx;
+      if (!L.free(v) || settled[static_cast<std::size_t>(v)]) continue;
+      const double c = moveTime(field, pu, m, speed, t0 + gu);
+      if (!std::isfinite(c) || gu + c >= g[static_cast<std::size_t>(v)]) continue;
+      if (!open_cell && !obstacles.segmentFree(pu, L.centre(jx, jy))) continue;
+      g[static_cast<std::size_t>(v)] = gu + c;
+      open.push({gu + c, gu + c, v});
+    }
+  }
+  return out;
+}
+
 std::string stopMessage(const SearchOutcome& o, const PlanRequest& req, const Lattice& L) {
   switch (o.stop) {
     case SearchStop::Found:

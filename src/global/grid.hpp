@@ -135,6 +135,13 @@ double timeToTolerance(const PlanRequest& request, const std::vector<Vec2>& path
 /// every leg against the inflated outlines.
 void finishGridResult(PlanResult& result, const PlanRequest& request, std::vector<Vec2> path);
 
+/// Sailing times (eq. 6, departing at t0) from `from` to every target: one Dijkstra on the
+/// lattice in sailing time (no heuristic), ended once every centre that joins a target is
+/// settled; a target's time is the best of those centres plus its direct leg (or the direct leg
+/// from `from` when it is that close). +inf where no free, sailable way reaches a target.
+std::vector<double> latticeTimesFrom(const Scenario& scenario, Lattice& lattice, const std::vector<LatticeMove>& moves,
+                                     Vec2 from, double t0, const std::vector<Vec2>& targets);
+
 /// "expansion budget of N reached before the goal" etc.
 std::string stopMessage(const SearchOutcome& outcome, const PlanRequest& request, const Lattice& lattice);
 

@@ -39,7 +39,7 @@ void HeadingCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   const double l = los.norm();
   target_ = l > 1e-9 ? ctx.own.position + los * ((l + reach) / l) : ctx.lookahead;
   goal_ = ctx.goal;
-  goal_tolerance_ = ctx.scenario != nullptr ? ctx.scenario->goal.tolerance : 0.0;
+  goal_tolerance_ = ctx.goal_tolerance >= 0.0 ? ctx.goal_tolerance : (ctx.scenario != nullptr ? ctx.scenario->goal.tolerance : 0.0);
   arrival_scale_ = reach + goal_tolerance_;
   arriving_ = !use_course_ && arrival_scale_ > 0.0 && distance(ctx.own.position, goal_) <= arrival_scale_;
 }

@@ -628,6 +628,26 @@ void drawStartGoal(Canvas& canvas, Vec2 start, double start_heading, Vec2 goal, 
   canvas.endLayer();
 }
 
+void drawMissionTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::string>& order) {
+  const MapLayout& L = canvas.layout();
+  const double fs = L.options().font_size;
+  const Rgba ink{0.10, 0.10, 0.45, 1.0};
+  canvas.beginLayer("targets", true);
+  for (std::size_t i = 0; i < mission.targets.size(); ++i) {
+    const MissionTarget& t = mission.targets[i];
+    std::size_t number = i + 1;
+    if (const auto it = std::find(order.begin(), order.end(), t.name); it != order.end())
+      number = static_cast<std::size_t>(it - order.begin()) + 1;
+    canvas.circle(t.position, t.tolerance, ink.withAlpha(0.10), Stroke{ink, 1.2, {4, 3}});
+    const Vec2 c = L.toPixel(t.position);
+    canvas.circlePx(c, fs * 0.75, Rgba{1, 1, 1, 0.95}, Stroke{ink, 1.8});
+    canvas.text(c + Vec2{0, fs * 0.32}, std::to_string(number), TextStyle{fs * 0.8, ink, true, Align::Centre});
+    canvas.text(c + Vec2{fs * 0.95, -fs * 0.55}, t.dwell > 0 ? fmt::format("{} ({:g} s)", t.name, t.dwell) : t.name,
+                TextStyle{fs * 0.8, ink, false, Align::Left, true});
+  }
+  canvas.endLayer();
+}
+
 void drawFrame(Canvas& canvas) {
   const MapLayout& L = canvas.layout();
   const auto& m = L.mapBox();

@@ -83,6 +83,7 @@ void drawPlans(Canvas& canvas, const Scenario& s, const std::vector<PlanResult>&
   canvas.endLayer();
 
   drawStartGoal(canvas, s.start.position, s.start.heading, s.goal.position, s.goal.tolerance);
+  if (s.mission) drawMissionTargets(canvas, *s.mission, canvas.layout().options().visit_order);
   drawFrame(canvas);
 
   const std::string name = s.name.empty() ? std::string{"scenario"} : s.name;

@@ -89,6 +89,17 @@ json replayData(const Scenario& s, const SimResult& r) {
   for (const auto& p : s.inflated_islands.polygons()) d["inflated"].push_back(polyline(p));
   d["start"] = {{"position", point(s.start.position)}, {"heading", num(s.start.heading, 4)}};
   d["goal"] = {{"position", point(s.goal.position)}, {"tolerance", num(s.goal.tolerance, 2)}};
+  // A mission's targets, numbered in visiting order (as the pictures number them).
+  d["targets"] = json::array();
+  if (s.mission)
+    for (const MissionTarget& t : s.mission->targets) {
+      int number = 0;
+      if (r.mission)
+        for (std::size_t k = 0; k < r.mission->order.size(); ++k)
+          if (r.mission->order[k] == t.name) number = static_cast<int>(k) + 1;
+      d["targets"].push_back({{"name", t.name}, {"position", point(t.position)}, {"tolerance", num(t.tolerance, 2)},
+                              {"dwell", num(t.dwell, 1)}, {"number", number}});
+    }
   d["vessel_radius"] = num(s.vessel.radius, 2);
 
   json own = {{"t", json::array()}, {"x", json::array()}, {"y", json::array()}, {"heading", json::array()},

@@ -210,6 +210,15 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
     ctx.beginPath();
     for (let k = 0; k < 10; k++) { const a = -Math.PI / 2 + k * Math.PI / 5, r = k % 2 === 0 ? 10 : 4; ctx.lineTo(g[0] + r * Math.cos(a), g[1] + r * Math.sin(a)); }
     ctx.closePath(); ctx.fillStyle = '#d91a1a'; ctx.fill(); ctx.strokeStyle = '#fff'; ctx.lineWidth = 1; ctx.stroke();
+    (D.targets || []).forEach(t => {  // a mission's targets, numbered in visiting order
+      const c = px(t.position);
+      ctx.beginPath(); ctx.arc(c[0], c[1], Math.max(3, t.tolerance * view.scale), 0, 2 * Math.PI);
+      ctx.fillStyle = 'rgba(26,26,115,0.10)'; ctx.fill(); ctx.setLineDash([4, 3]); ctx.strokeStyle = '#1a1a73'; ctx.lineWidth = 1.2; ctx.stroke(); ctx.setLineDash([]);
+      ctx.beginPath(); ctx.arc(c[0], c[1], 10, 0, 2 * Math.PI); ctx.fillStyle = '#fff'; ctx.fill(); ctx.strokeStyle = '#1a1a73'; ctx.lineWidth = 1.8; ctx.stroke();
+      ctx.fillStyle = '#1a1a73'; ctx.font = 'bold 12px system-ui, "DejaVu Sans", sans-serif'; ctx.textAlign = 'center';
+      ctx.fillText(String(t.number || '?'), c[0], c[1] + 4); ctx.textAlign = 'left';
+      ctx.font = '12px system-ui, "DejaVu Sans", sans-serif'; ctx.fillText(t.name, c[0] + 13, c[1] - 8);
+    });
     hull(D.start.position[0], D.start.position[1], D.start.heading, 22, '#1a9933', '#fff');
     ctx.restore();
     ctx.strokeStyle = '#141414'; ctx.lineWidth = 1; ctx.strokeRect(tl[0], tl[1], br[0] - tl[0], br[1] - tl[1]);

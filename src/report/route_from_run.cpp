@@ -19,8 +19,26 @@ std::string describe(const Scenario& s, const std::string& what) {
   return s.description.empty() ? what : fmt::format("{}: {}", s.description, what);
 }
 
-std::vector<RouteWaypoint> waypoints(const Scenario& s, const LocalProjection& proj, const std::vector<Vec2>& path) {
+/// A mission's targets in visiting order (names; empty: as listed).
+std::vector<const MissionTarget*> visiting(const Scenario& s, const std::vector<std::string>& order) {
+  std::vector<const MissionTarget*> out;
+  if (!s.mission) return out;
+  for (const MissionTarget& t : s.mission->targets)
+    if (order.empty()) out.push_back(&t);
+  for (const std::string& name : order)
+    for (const MissionTarget& t : s.mission->targets)
+      if (t.name == name) out.push_back(&t);
+  return out;
+}
+
+/// The path's vertices as waypoints: start, WP1.., goal; with a mission, the first vertex
+/// within each target's tolerance (in visiting order) is that target, with its name,
+/// tolerance and dwell, and a voyage back to the start ends at "return".
+std::vector<RouteWaypoint> waypoints(const Scenario& s, const LocalProjection& proj, const std::vector<Vec2>& path,
+                                     const std::vector<std::string>& order) {
   const std::vector<LatLon> geo = proj.toLatLon(path);
+  const std::vector<const MissionTarget*> targets = visiting(s, order);
+  std::size_t next = 0;
   std::vector<RouteWaypoint> route;
   for (std::size_t i = 0; i < geo.size(); ++i) {
     RouteWaypoint w;
@@ -29,8 +47,13 @@ std::vector<RouteWaypoint> waypoints(const Scenario& s, const LocalProjection& p
     if (i == 0) {
       w.name = "start";
     } else if (i + 1 == geo.size()) {
-      w.name = "goal";
+      w.name = s.mission && s.mission->return_to_start ? "return" : "goal";
       w.tolerance_m = s.goal.tolerance;
+    } else if (next < targets.size() && distance(path[i], targets[next]->position) <= targets[next]->tolerance) {
+      w.name = targets[next]->name;
+      w.tolerance_m = targets[next]->tolerance;
+      w.dwell_s = targets[next]->dwell;
+      ++next;
     } else {
       w.name = fmt::format("WP{}", i);
     }
@@ -41,13 +64,13 @@ std::vector<RouteWaypoint> waypoints(const Scenario& s, const LocalProjection& p
 
 }  // namespace
 
-RouteExport routeFromPath(const Scenario& scenario, const std::vector<Vec2>& path) {
+RouteExport routeFromPath(const Scenario& scenario, const std::vector<Vec2>& path, const std::vector<std::string>& order) {
   const LocalProjection proj(needOrigin(scenario, "origin"));
   RouteExport r;
   r.name = scenario.name;
   r.description = describe(scenario, "planned by usvplan");
   r.cruise_speed_mps = scenario.vessel.speed;
-  r.route = waypoints(scenario, proj, path);
+  r.route = waypoints(scenario, proj, path, order);
   return r;
 }
 
@@ -58,7 +81,9 @@ RouteExport routeFromSimulation(const Scenario& scenario, const SimResult& resul
   r.description = describe(scenario, fmt::format("usvplan simulate, {} / {}, seed {}", result.global_planner,
                                                  result.local_planner, result.seed));
   r.cruise_speed_mps = scenario.vessel.speed;
-  if (!result.global_paths.empty()) r.route = waypoints(scenario, proj, result.global_paths.front());
+  if (!result.global_paths.empty())
+    r.route = waypoints(scenario, proj, result.global_paths.front(),
+                        result.mission ? result.mission->order : std::vector<std::string>{});
   std::vector<Vec2> positions;
   positions.reserve(result.trajectory.size());
   for (const TrajectorySample& s : result.trajectory) positions.push_back({s.x, s.y});
@@ -79,10 +104,11 @@ void checkRouteExport(const std::string& file, const Scenario& scenario) {
   needOrigin(scenario, "--export");
 }
 
-std::string exportPlanRoute(const std::string& file, const Scenario& scenario, const PlanResult& result) {
+std::string exportPlanRoute(const std::string& file, const Scenario& scenario, const PlanResult& result,
+                            const std::vector<std::string>& order) {
   if (result.path.empty())
     return fmt::format("usvplan: --export: {} found no path; {} not written", result.planner, file);
-  writeRoute(file, routeFromPath(scenario, result.path));
+  writeRoute(file, routeFromPath(scenario, result.path, order));
   return "";
 }
 

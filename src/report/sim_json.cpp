@@ -1,5 +1,7 @@
 #include "usvplan/report/sim_json.hpp"
 
+#include "usvplan/report/mission_json.hpp"
+
 #include <cmath>
 #include <ostream>
 
@@ -94,6 +96,7 @@ nlohmann::json simResultToJson(const SimResult& r, const Scenario* scenario, con
                       {"message", fp.message}};
   if (options.timings) plan["compute_time"] = finiteOrNull(fp.compute_time);
   j["first_plan"] = std::move(plan);
+  if (r.mission) j["mission"] = missionRunToJson(*r.mission);
 
   if (scenario && scenario->origin) {
     // The same positions in WGS84 degrees, through the projection the loader used.

@@ -215,6 +215,7 @@ void drawRun(Canvas& canvas, const Scenario& s, const SimResult& r) {
   canvas.endLayer();
 
   drawStartGoal(canvas, s.start.position, s.start.heading, s.goal.position, s.goal.tolerance);
+  if (s.mission) drawMissionTargets(canvas, *s.mission, r.mission ? r.mission->order : std::vector<std::string>{});
   drawFrame(canvas);
 
   const std::string name = s.name.empty() ? std::string{"scenario"} : s.name;

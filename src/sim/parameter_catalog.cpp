@@ -10,6 +10,7 @@
 #include "usvplan/global/planner.hpp"
 #include "usvplan/local/critics.hpp"
 #include "usvplan/local/planner.hpp"
+#include "usvplan/mission/mission_params.hpp"
 #include "usvplan/sim/judge_params.hpp"
 #include "usvplan/sim/sim_params.hpp"
 
@@ -33,6 +34,7 @@ std::vector<const ParamGroup*> parameterGroups() {
     for (const ParamGroup* g : e.params) addOnce(groups, g);
   for (const CriticEntry& e : criticRegistry().entries())
     for (const ParamGroup* g : e.params) addOnce(groups, g);
+  addOnce(groups, &MissionParams::group());
   addOnce(groups, &SimParams::group());
   addOnce(groups, &JudgeParams::group());
   return groups;

@@ -139,7 +139,77 @@ Simulation::Simulation(const Scenario& sc, GlobalPlanner& global, LocalPlanner& 
       params_(SimParams::from(sc.params)),
       judge_params_(JudgeParams::from(sc.params)),
       rng_(options_.seed) {
+  checkLimits();
+  model_ = makeVesselModel(sc.vessel);
+  res_.global_planner = global_.name();
+  res_.local_planner = local_.name();
+  res_.seed = options_.seed;
+  res_.vessel_model = model_->name();
+
+  // --- the global plan at t = 0 ---
+  PlanRequest first = voyagePlanRequest(sc);
+  first.budget = options_.global_budget;
+  if (sc.mission && options_.global_path)
+    throw InputError(sc.file.string(), "mission", "a given path cannot be sailed as a mission: plan it instead");
+  if (options_.global_path) {
+    res_.first_plan.planner = "given";
+    res_.first_plan.path = *options_.global_path;
+    res_.first_plan.feasible = true;
+    finalizePlanResult(res_.first_plan, first);
+    if (!res_.first_plan.feasible) res_.first_plan.message = "the given path is infeasible in this current";
+  } else if (sc.mission) {
+    const Stopwatch sw;
+    mission_ = planMission(sc, global_, first, rng_);
+    res_.global_compute_time += sw.cpu();
+    res_.first_plan = mission_->voyage;
+    // A mission's voyage takes longer than one leg: unless the scenario sets the limit, it is
+    // three times the planned voyage, dwells included (and at least the default).
+    if (!sc.params.find("sim_time_limit") && std::isfinite(mission_->total_time))
+      params_.sim_time_limit = std::max(params_.sim_time_limit, 3.0 * mission_->total_time);
+    checkLimits();
+  } else {
+    const Stopwatch sw;
+    res_.first_plan = global_.plan(first, rng_);
+    res_.global_compute_time += sw.cpu();
+  }
+  res_.compute_time = res_.global_compute_time;
+  if (!res_.first_plan.feasible || res_.first_plan.path.empty()) {
+    res_.message = "no feasible global plan: " + res_.first_plan.message;
+    finished_ = true;  // nothing to sail, nothing to judge
+    return;
+  }
+  planned_ = true;
+  res_.global_paths.push_back(res_.first_plan.path);
+  if (mission_) {
+    MissionRun run;
+    for (std::size_t t : mission_->order.order) run.order.push_back(mission_->points[t + 1].name);
+    run.order_method = mission_->order.method;
+    run.order_estimate = mission_->order.estimate;
+    run.order_lower_bound = mission_->order.lower_bound;
+    res_.mission = std::move(run);
+    beginLeg(0.0);
+  } else {
+    guidance_ = std::make_unique<Guidance>(trackedPath(res_.first_plan.path, sc.goal.position), params_.lookahead);
+  }
+
+  // The voyage starts underway at service speed on the scenario's heading, as the planners'
+  // time model (eq. 6) assumes.
+  own_.position = sc.start.position;
+  own_.heading = sc.start.heading;
+  own_.u = sc.vessel.speed;
+
+  dt_ = 1.0 / params_.control_rate;
+  steps_ = static_cast<long>(std::ceil(params_.sim_time_limit / dt_ - 1e-9));
+  live_current_ = sc.current->timeVarying();
+  blocking_ = blockingOutlines(sc);
+  monitors_ = std::make_unique<Monitors>(sc);
+  res_.trajectory.push_back({0.0, own_.position.x, own_.position.y, own_.heading, own_.u, own_.r});
+  ships_now_ = shipsAt(sc.ships, 0.0);
+}
+
+void Simulation::checkLimits() const {
   const SimParams& P = params_;
+  const Scenario& sc = sc_;
   if (!(P.control_rate > 0.0 && std::isfinite(P.control_rate)))
     throw InputError(sc.file.string(), "planner.control_rate", "must be a finite number > 0");
   if (!(P.sim_time_limit >= 0.0 && std::isfinite(P.sim_time_limit)))
@@ -154,50 +224,23 @@ Simulation::Simulation(const Scenario& sc, GlobalPlanner& global, LocalPlanner& 
                      fmt::format("{} ships over {:.0f} control steps is {:.3g} ship-steps; at most {:.0f} are allowed "
                                  "(fewer ships, e.g. ais.max_ships, or a shorter planner.sim_time_limit)",
                                  sc.ships.size(), n_steps, static_cast<double>(sc.ships.size()) * n_steps, kMaxShipSteps));
+}
 
-  model_ = makeVesselModel(sc.vessel);
-  res_.global_planner = global_.name();
-  res_.local_planner = local_.name();
-  res_.seed = options_.seed;
-  res_.vessel_model = model_->name();
+Vec2 Simulation::objective() const {
+  return mission_ ? mission_->points[mission_->legs[leg_].to].position : sc_.goal.position;
+}
 
-  // --- the global plan at t = 0 ---
-  PlanRequest first = voyagePlanRequest(sc);
-  first.budget = options_.global_budget;
-  if (options_.global_path) {
-    res_.first_plan.planner = "given";
-    res_.first_plan.path = *options_.global_path;
-    res_.first_plan.feasible = true;
-    finalizePlanResult(res_.first_plan, first);
-    if (!res_.first_plan.feasible) res_.first_plan.message = "the given path is infeasible in this current";
-  } else {
-    const Stopwatch sw;
-    res_.first_plan = global_.plan(first, rng_);
-    res_.global_compute_time += sw.cpu();
-  }
-  res_.compute_time = res_.global_compute_time;
-  if (!res_.first_plan.feasible || res_.first_plan.path.empty()) {
-    res_.message = "no feasible global plan: " + res_.first_plan.message;
-    finished_ = true;  // nothing to sail, nothing to judge
-    return;
-  }
-  planned_ = true;
-  res_.global_paths.push_back(res_.first_plan.path);
-  guidance_ = std::make_unique<Guidance>(trackedPath(res_.first_plan.path, sc.goal.position), P.lookahead);
+double Simulation::objectiveTolerance() const {
+  if (!mission_) return sc_.goal.tolerance;
+  const std::size_t to = mission_->legs[leg_].to;
+  return to == 0 ? sc_.goal.tolerance : mission_->points[to].tolerance;  // back at the start: the goal's
+}
 
-  // The voyage starts underway at service speed on the scenario's heading, as the planners'
-  // time model (eq. 6) assumes.
-  own_.position = sc.start.position;
-  own_.heading = sc.start.heading;
-  own_.u = sc.vessel.speed;
-
-  dt_ = 1.0 / P.control_rate;
-  steps_ = static_cast<long>(std::ceil(P.sim_time_limit / dt_ - 1e-9));
-  live_current_ = sc.current->timeVarying();
-  blocking_ = blockingOutlines(sc);
-  monitors_ = std::make_unique<Monitors>(sc);
-  res_.trajectory.push_back({0.0, own_.position.x, own_.position.y, own_.heading, own_.u, own_.r});
-  ships_now_ = shipsAt(sc.ships, 0.0);
+void Simulation::beginLeg(double t) {
+  const MissionLeg& leg = mission_->legs[leg_];
+  guidance_ = std::make_unique<Guidance>(trackedPath(leg.plan.path, objective()), params_.lookahead);
+  if (leg_ > 0) guidance_->update(own_.position);
+  res_.mission->legs.push_back({mission_->points[leg.from].name, mission_->points[leg.to].name, t});
 }
 
 Simulation::~Simulation() = default;
@@ -218,9 +261,12 @@ void Simulation::step() {
     options_.progress(t, params_.sim_time_limit);
   }
   guidance_->update(own_.position);
-  replan(t);
+  if (!dwell_until_) replan(t);
   sense(t);
-  decide(t);
+  if (dwell_until_)
+    decision_ = LocalDecision{};  // holding station at a target
+  else
+    decide(t);
   advance(t);
   monitorCollisions(t);
   checkArrival(t);
@@ -241,6 +287,8 @@ void Simulation::replan(double t) {
   if (!periodic && !blocked) return;
   PlanRequest again = voyagePlanRequest(sc_);
   again.start = own_.position;
+  again.goal = objective();
+  again.goal_tolerance = objectiveTolerance();
   again.t0 = t;
   again.budget = options_.global_budget;
   if (global_.traits().warm_starts) {
@@ -265,7 +313,7 @@ void Simulation::replan(double t) {
     res_.global_paths.push_back(plan.path);
     res_.replan_times.push_back(t);
     ++res_.replans;
-    *guidance_ = Guidance(trackedPath(std::move(plan.path), sc_.goal.position), P.lookahead);
+    *guidance_ = Guidance(trackedPath(std::move(plan.path), objective()), P.lookahead);
     guidance_->update(own_.position);
     res_.events.push_back({t, fmt::format("replanned ({}): {:.1f} m, {:.2f} s to go", why, plan.path_length, plan.sailing_time)});
   } else {
@@ -287,7 +335,8 @@ void Simulation::sense(double t) {
   context_.global_path = &guidance_->path();
   context_.path_index = guidance_->nextVertex();
   context_.lookahead = guidance_->aim(own_.position);
-  context_.goal = sc_.goal.position;
+  context_.goal = objective();
+  context_.goal_tolerance = objectiveTolerance();
   context_.dt = dt_;
 }
 
@@ -308,7 +357,20 @@ void Simulation::decide(double t) {
 
 // --- the vessel in the live current, the ships along their tracks
 void Simulation::advance(double t) {
-  next_ = model_->step(own_, decision_.command, sc_.current->at(own_.position, t), dt_);
+  if (dwell_until_) {
+    // Station held at a target, idealised: the vessel stays put, its bow into the current and
+    // its speed through the water the current's (what holding station takes), so it leaves
+    // under way, as a vessel that has been stemming the current does. Where the current is
+    // stronger than the vessel, it stems at full speed and still stays put: the dwell is then
+    // kept by the rules of the mission, not by the physics (docs/missions.md says so).
+    const Vec2 c = sc_.current->at(own_.position, t);
+    next_ = own_;
+    next_.v = next_.r = 0.0;
+    next_.u = std::min(c.norm(), sc_.vessel.speed);
+    if (c.norm() > 1e-9) next_.heading = wrapAngle(c.angle() + kPi);
+  } else {
+    next_ = model_->step(own_, decision_.command, sc_.current->at(own_.position, t), dt_);
+  }
   ships_next_ = shipsAt(sc_.ships, static_cast<double>(k_ + 1) * dt_);
 }
 
@@ -339,17 +401,56 @@ void Simulation::monitorCollisions(double t) {
   m.sample(t, own_, ships_now_);
 }
 
-// --- the goal: first entry into the tolerance disc during the step
+// --- the goal (or a mission's next point): first entry into its tolerance disc during the step;
+// at a target, station is held for its dwell, then the next leg begins
 void Simulation::checkArrival(double t) {
+  const double t1 = static_cast<double>(k_ + 1) * dt_;
   const double step_len = distance(own_.position, next_.position);
-  const auto arrival = discContact(own_.position, next_.position, sc_.goal.position, sc_.goal.position, sc_.goal.tolerance);
-  if (arrival) {
-    res_.path_length += step_len * arrival->enter;
-    res_.sailing_time = t + arrival->enter * dt_;
+  if (dwell_until_) {
+    res_.sailing_time = t1;
+    dwell_total_ += dt_;
+    if (t1 >= *dwell_until_ - 1e-9) {
+      dwell_until_.reset();
+      res_.events.push_back({t1, "left " + mission_->points[mission_->legs[leg_].to].name});
+      ++leg_;
+      beginLeg(t1);
+    }
+    return;
+  }
+  const Vec2 goal = objective();
+  const auto arrival = discContact(own_.position, next_.position, goal, goal, objectiveTolerance());
+  const double sailed = arrival ? step_len * arrival->enter : step_len;
+  res_.path_length += sailed;
+  if (mission_) res_.mission->legs.back().path_length += sailed;
+  if (!arrival) {
+    res_.sailing_time = t1;
+    return;
+  }
+  const double at = t + arrival->enter * dt_;
+  res_.sailing_time = at;
+  if (!mission_ || leg_ + 1 == mission_->legs.size()) {
     res_.reached_goal = true;
-  } else {
-    res_.path_length += step_len;
-    res_.sailing_time = static_cast<double>(k_ + 1) * dt_;
+    if (mission_) {
+      MissionRunLeg& leg = res_.mission->legs.back();
+      leg.arrival_time = at;
+      leg.sailing_time = at - leg.departure_time;
+      res_.mission->total_time = at;
+    }
+    return;
+  }
+  MissionRunLeg& leg = res_.mission->legs.back();
+  leg.arrival_time = at;
+  leg.sailing_time = at - leg.departure_time;
+  ++res_.mission->targets_reached;
+  const VoyagePoint& target = mission_->points[mission_->legs[leg_].to];
+  res_.events.push_back({at, fmt::format("arrived at {} (target {} of {})", target.name, res_.mission->targets_reached,
+                                         mission_->order.order.size())});
+  dwell_until_ = at + target.dwell;
+  if (target.dwell <= 0.0) {  // no dwell: on to the next leg at once
+    dwell_until_.reset();
+    res_.events.push_back({at, "left " + target.name});
+    ++leg_;
+    beginLeg(at);
   }
 }
 
@@ -383,8 +484,10 @@ const SimResult& Simulation::finish() {
   res_.compute_time = res_.global_compute_time + res_.local_compute_time;
   if (res_.reached_goal) res_.events.push_back({res_.sailing_time, "goal reached"});
   res_.message = res_.reached_goal ? fmt::format("goal reached at t = {:.2f} s", res_.sailing_time)
-                                   : fmt::format("time limit {:.0f} s reached {:.1f} m from the goal",
-                                                 params_.sim_time_limit, distance(own_.position, sc_.goal.position));
+                                   : fmt::format("time limit {:.0f} s reached {:.1f} m from the {}",
+                                                 params_.sim_time_limit, distance(own_.position, objective()),
+                                                 mission_ ? mission_->points[mission_->legs[leg_].to].name : "goal");
+  if (mission_) res_.sailing_time -= dwell_total_;  // the whole voyage, dwells excluded
   return res_;
 }
 

@@ -214,3 +214,20 @@ def test_parameters_are_listed_with_their_owner_and_settable_by_name(scenes):
     assert t.params["current_gain"] == 0.6 and s.params["current_gain"] == 1.2
     with pytest.raises(ValueError, match="rrt_iterations"):
         s.with_params({"rrt_iterations": 2.5})
+
+
+def test_a_mission_plan_gives_the_order_and_the_legs_as_the_cli_does(cli, scenes):
+    path = scenes / "mission-scene1.yaml"
+    s = usvplan.load_scenario(str(path))
+    r = usvplan.plan(s, planner="astar-time", seed=1)
+    out = run_cli(cli, "plan", path, "--planner", "astar-time", "--seed", 1, "--json", "-", "--no-timings")
+    assert out.returncode == 0, out.stderr
+    j = json.loads(out.stdout)
+    assert r.mission["order"] == j["mission"]["order"]
+    assert sorted(r.mission["order"]) == sorted(f"S{i}" for i in range(1, 11))
+    legs = r.legs
+    assert len(legs) == 11 and legs["from"][0] == "start" and legs["to"][-1] == "goal"
+    np.testing.assert_array_equal(legs["sailing_time"], [l["sailing_time"] for l in j["mission"]["legs"]])
+    # the voyage's sailing time is the legs' (dwells excluded); total_time adds the dwells
+    assert abs(legs["sailing_time"].sum() - r.sailing_time) < 1e-9
+    assert r.mission["total_time"] > r.sailing_time

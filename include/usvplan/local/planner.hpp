@@ -32,7 +32,8 @@ struct LocalContext {
   const std::vector<Vec2>* global_path{nullptr};
   std::size_t path_index{0};  ///< index of the next path vertex ahead
   Vec2 lookahead;             ///< line-of-sight point on the global path
-  Vec2 goal;
+  Vec2 goal;                  ///< where the vessel makes for now: the goal, or a mission's next point
+  double goal_tolerance{-1};  ///< m, its tolerance; < 0: the scenario's goal tolerance
   double dt{0.1};             ///< control period, s
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "usvplan/core/vec2.hpp"
+#include "usvplan/scenario/mission.hpp"
 #include "usvplan/env/current.hpp"
 
 namespace usvplan {
@@ -61,6 +62,8 @@ struct PictureOptions {
   int colour_cells{200};    ///< current colour-map samples along the longer side
   double font_size{15};     ///< px, body text (title is larger); >= 12 keeps 1200 px readable
   double current_time{0};   ///< s, when the current field is sampled
+  /// A mission's targets in visiting order (names), to number them so; empty: as listed.
+  std::vector<std::string> visit_order;
 };
 
 /// World (metres, x east, y north) -> pixel (x right, y down) for a picture: the bounds fitted
@@ -190,6 +193,9 @@ CurrentSummary drawCurrentLayer(Canvas& canvas, const CurrentField* field, doubl
 void drawIslandLayers(Canvas& canvas, const std::vector<std::vector<Vec2>>& islands,
                       const std::vector<std::vector<Vec2>>& inflated);
 void drawStartGoal(Canvas& canvas, Vec2 start, double start_heading, Vec2 goal, double tolerance);
+/// A mission's targets (layer "targets"): each one's tolerance circle, a disc with its number in
+/// visiting order (`order`: names; empty or incomplete: as listed) and its name.
+void drawMissionTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::string>& order);
 /// The start (a hull triangle along the heading) and goal (a star) markers at a pixel position.
 void drawStartMarkerPx(Canvas& canvas, Vec2 centre, double heading);
 void drawGoalMarkerPx(Canvas& canvas, Vec2 centre);

@@ -25,7 +25,10 @@ inline constexpr double kRouteVertexTolerance = 5.0;
 /// path's last vertex, within the goal tolerance of the goal — with tolerance
 /// kRouteVertexTolerance, and the goal tolerance for "goal"; dwell 0. InputError (key
 /// "origin") when the scenario has no origin.
-RouteExport routeFromPath(const Scenario& scenario, const std::vector<Vec2>& path);
+/// With a mission, `order` (target names in visiting order; empty: as listed) names the
+/// vertices that reach each target after it.
+RouteExport routeFromPath(const Scenario& scenario, const std::vector<Vec2>& path,
+                          const std::vector<std::string>& order = {});
 
 /// The first global plan as the route and the sailed trajectory as the track: fix i at
 /// `start_utc` + trajectory[i].t, heading turned from the scenario frame to true east (the
@@ -40,7 +43,8 @@ void checkRouteExport(const std::string& file, const Scenario& scenario);
 
 /// `plan --export FILE`: writes `result`'s path. Returns "" or a warning for stderr (an
 /// infeasible plan has no path: nothing is written).
-std::string exportPlanRoute(const std::string& file, const Scenario& scenario, const PlanResult& result);
+std::string exportPlanRoute(const std::string& file, const Scenario& scenario, const PlanResult& result,
+                            const std::vector<std::string>& order = {});
 
 /// The instant of the track's t = 0: `--export-start` (ISO 8601, parsed here; InputError key
 /// "--export-start" when it is not such a time), else the scenario's start_utc, else

@@ -12,6 +12,7 @@
 #include "usvplan/env/current.hpp"
 #include "usvplan/env/obstacles.hpp"
 #include "usvplan/env/traffic.hpp"
+#include "usvplan/scenario/mission.hpp"
 #include "usvplan/vessel/spec.hpp"
 
 namespace usvplan {
@@ -70,6 +71,8 @@ struct Scenario {
   ParamValues params;
   /// The `local_planners:` block.
   std::vector<LocalPlannerDefinition> local_planners;
+  /// The `mission:` block: targets between start and goal (absent: start to goal, as always).
+  std::optional<MissionSpec> mission;
 
   /// Copy with another start/goal (CLI --start/--goal); validated by the loader's rules.
   Scenario withStartGoal(std::optional<Vec2> start, std::optional<Vec2> goal) const;

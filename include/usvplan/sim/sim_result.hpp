@@ -3,6 +3,8 @@
 // Tables 6-8, the encounters with their COLREGs verdicts and the event log. The JSON writer
 // (report/sim_json.hpp), the pictures and the Python module read it.
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +43,25 @@ struct EncounterRecord {
   std::string reason;    ///< why not compliant (empty when compliant)
 };
 
+/// One leg of a sailed mission, as the simulation clock measured it.
+struct MissionRunLeg {
+  std::string from, to;     ///< voyage point names ("start", a target's, "goal")
+  double departure_time{0}; ///< s
+  double arrival_time{std::numeric_limits<double>::infinity()};  ///< s (+inf: not reached)
+  double sailing_time{std::numeric_limits<double>::infinity()};  ///< s, arrival - departure
+  double path_length{0};    ///< m sailed on the leg
+};
+
+/// A sailed mission (docs/missions.md, "Sailing a mission").
+struct MissionRun {
+  std::vector<std::string> order;  ///< targets in visiting order
+  std::vector<MissionRunLeg> legs; ///< the legs begun, in order
+  double total_time{std::numeric_limits<double>::infinity()};  ///< s: arrival at the end, dwells included
+  int targets_reached{0};
+  std::string order_method;
+  double order_estimate{0}, order_lower_bound{0};  ///< s, from the order's matrix (NaN for a given order)
+};
+
 struct SimResult {
   std::string global_planner, local_planner;
   std::uint64_t seed{0};
@@ -64,6 +85,9 @@ struct SimResult {
   std::vector<double> replan_times;  ///< s, when each successful replan happened
   std::string vessel_model;          ///< "kinematic" or "3dof"
   std::vector<SimEvent> events;      ///< the event log, in time order
+  /// With a mission: its order and legs as sailed. sailing_time is then the whole voyage's,
+  /// dwells excluded.
+  std::optional<MissionRun> mission;
   std::string message;
 };
 

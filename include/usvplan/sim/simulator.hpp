@@ -23,6 +23,7 @@
 #include "usvplan/core/rng.hpp"
 #include "usvplan/global/planner.hpp"
 #include "usvplan/local/planner.hpp"
+#include "usvplan/mission/voyage.hpp"
 #include "usvplan/scenario/scenario.hpp"
 #include "usvplan/sim/judge_params.hpp"
 #include "usvplan/sim/sim_params.hpp"
@@ -55,7 +56,9 @@ PlanRequest voyagePlanRequest(const Scenario& scenario);
 
 class Simulation {
  public:
-  /// Checks the run's limits (InputError) and plans at t = 0 (or takes options.global_path).
+  /// Checks the run's limits (InputError) and plans at t = 0 (or takes options.global_path). A
+  /// scenario with a mission plans its order and every leg (mission/voyage.hpp), sails them in
+  /// turn, holds station for each target's dwell, and logs each arrival and departure.
   /// The planners must outlive the simulation; the local planner serves this run only (it may
   /// keep state between decisions).
   Simulation(const Scenario& scenario, GlobalPlanner& global, LocalPlanner& local, SimOptions options = {});
@@ -95,6 +98,12 @@ class Simulation {
   void monitorCollisions(double t);
   void checkArrival(double t);
   void judge();
+  void checkLimits() const;
+  /// Where the vessel is making for now: the goal, or the mission's next point.
+  Vec2 objective() const;
+  double objectiveTolerance() const;
+  /// A mission's next leg: its route for the guidance and its record (after a departure).
+  void beginLeg(double t);
 
   const Scenario& sc_;
   GlobalPlanner& global_;
@@ -120,6 +129,11 @@ class Simulation {
   LocalContext context_;
   LocalDecision decision_;
   std::string last_local_note_;
+  // A mission (absent: the voyage is one leg, start to goal).
+  std::optional<MissionPlan> mission_;
+  std::size_t leg_{0};                       ///< the leg being sailed (mission_->legs)
+  std::optional<double> dwell_until_;        ///< s: holding station at a target until then
+  double dwell_total_{0};                    ///< s spent holding station so far
   struct Monitors;  // collision latches, the encounter tracker, the judge's samples
   std::unique_ptr<Monitors> monitors_;
 };
