@@ -6,8 +6,8 @@
 #
 # The replay comes from the CLI (`usvplan simulate scenarios/scene2-ships.yaml --global astar
 # --local none --html ...`); when that is not available (or fails) it comes from the unit test
-# that writes one (PlotReplay.SelfContainedPageWithTheRunEmbedded). Needs Debian's chromium
-# and nodejs (scripts/install-deps.sh); installs the pinned npm package into tests/node_modules
+# that writes one (PlotReplay.SelfContainedPageWithTheRunEmbedded). Needs Debian's chromium,
+# nodejs and npm (scripts/install-deps.sh test); installs the pinned npm package into tests/node_modules
 # when it is missing. Exit code: 0 pass, non-zero on any failure.
 set -euo pipefail
 
@@ -18,13 +18,17 @@ out="$root/out"
 mkdir -p "$out"
 
 for tool in node npm; do
-  command -v "$tool" > /dev/null || { echo "browser-test: $tool not found (run scripts/install-deps.sh)" >&2; exit 2; }
+  command -v "$tool" > /dev/null || { echo "browser-test: $tool not found (run scripts/install-deps.sh test)" >&2; exit 2; }
 done
 chromium="${CHROMIUM:-/usr/bin/chromium}"
-[ -x "$chromium" ] || { echo "browser-test: $chromium not found (run scripts/install-deps.sh)" >&2; exit 2; }
+[ -x "$chromium" ] || { echo "browser-test: $chromium not found (run scripts/install-deps.sh test)" >&2; exit 2; }
 
-if [ ! -d "$root/tests/node_modules/playwright-core" ]; then
-  echo "browser-test: installing playwright-core (tests/package-lock.json)"
+# The pinned playwright-core (tests/package-lock.json; 1.61.x, the last that runs on Debian 12's
+# nodejs 18) is installed when it is missing or another version is there.
+want=$(sed -n '/"node_modules\/playwright-core"/,/}/s/.*"version": *"\([^"]*\)".*/\1/p' "$root/tests/package-lock.json")
+have=$(sed -n 's/.*"version": *"\([^"]*\)".*/\1/p' "$root/tests/node_modules/playwright-core/package.json" 2>/dev/null | head -1)
+if [ "$have" != "$want" ]; then
+  echo "browser-test: installing playwright-core $want (tests/package-lock.json)"
   (cd "$root/tests" && npm ci --no-audit --no-fund --loglevel=error)
 fi
 
