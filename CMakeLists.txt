@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
-project(usvplan VERSION 0.1.0 LANGUAGES CXX)
+# The version lives here only: version.hpp (usvplan --version, the Python module's __version__),
+# the shared library's SONAME, the CMake package and the Debian package all take it from here.
+project(usvplan VERSION 0.2.0 LANGUAGES CXX
+  DESCRIPTION "Current-aware, COLREGs-aware path planning and simulation for unmanned surface vessels")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -11,8 +14,22 @@ endif()
 
 option(USVPLAN_WERROR "Treat warnings as errors" OFF)
 option(USVPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(USVPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(USVPLAN_BUILD_BENCH "Build the benchmarks" ON)
+# Tests and benchmarks: by default built when their packages are found (GoogleTest, Google
+# Benchmark), so the library and the CLI configure on a machine with the build packages only
+# (scripts/install-deps.sh build). The default is taken at the first configure of a build tree;
+# `make test` passes ON explicitly, which fails loudly when the packages are missing.
+find_package(GTest QUIET)
+find_package(benchmark QUIET)
+set(_usvplan_tests_default OFF)
+set(_usvplan_bench_default OFF)
+if(GTest_FOUND OR GTEST_FOUND)
+  set(_usvplan_tests_default ON)
+endif()
+if(benchmark_FOUND)
+  set(_usvplan_bench_default ON)
+endif()
+option(USVPLAN_BUILD_TESTS "Build the GoogleTest suite (default: on when GoogleTest is found)" ${_usvplan_tests_default})
+option(USVPLAN_BUILD_BENCH "Build the benchmarks (default: on when Google Benchmark is found)" ${_usvplan_bench_default})
 option(USVPLAN_WITH_OMPL "Build the OMPL peer planners" ON)
 option(USVPLAN_WITH_PYTHON "Build the Python module (needs pybind11)" ON)
 option(USVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
@@ -95,17 +112,34 @@ endif()
 if(NOT USVPLAN_HAVE_GDAL)
   list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/io/ogr_.*\\.cpp$")
 endif()
-add_library(usvplan ${USVPLAN_SOURCES})
+# A shared library (libusvplan.so.MAJOR.MINOR while the major version is 0: every 0.x release may
+# change the ABI), so that its private dependencies (yaml-cpp, netCDF, cairo, PROJ, NLopt,
+# shapelib, OMPL, GDAL) stay inside it and do not reach the programs that link it.
+add_library(usvplan SHARED ${USVPLAN_SOURCES})
 add_library(usvplan::usvplan ALIAS usvplan)
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(USVPLAN_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(USVPLAN_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
+set_target_properties(usvplan PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${USVPLAN_SOVERSION})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # Without it GCC must assume every exported function of a shared library may be interposed
+  # and stops inlining them into each other inside the library: the planners' hot loops slow down.
+  target_compile_options(usvplan PRIVATE -fno-semantic-interposition)
+endif()
+# The version header, generated from project(): usvplan/version.hpp in the build tree's include
+# folder, installed beside the other public headers.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/usvplan/version.hpp @ONLY)
 target_include_directories(usvplan PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(usvplan SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
 target_link_libraries(usvplan
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
   PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ PkgConfig::NLOPT ${SHAPELIB_LIBRARY}
           $<BUILD_INTERFACE:usvplan_options>)
-set_target_properties(usvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(USVPLAN_WITH_OMPL)
   pkg_check_modules(OMPL REQUIRED IMPORTED_TARGET ompl)
@@ -125,6 +159,10 @@ file(GLOB USVPLAN_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/usvpl
 add_executable(usvplan_cli ${USVPLAN_APP_SOURCES})
 set_target_properties(usvplan_cli PROPERTIES OUTPUT_NAME usvplan)
 target_link_libraries(usvplan_cli PRIVATE usvplan CLI11::CLI11 usvplan_options)
+# Installed programs find the library relative to themselves, so an install into any prefix
+# works (the build tree uses CMake's build RPATH).
+file(RELATIVE_PATH USVPLAN_BIN_TO_LIB /_/${CMAKE_INSTALL_BINDIR} /_/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(usvplan_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${USVPLAN_BIN_TO_LIB}")
 
 if(USVPLAN_BUILD_TESTS)
   enable_testing()
@@ -142,25 +180,108 @@ if(USVPLAN_WITH_PYTHON)
   if(EXISTS /usr/bin/python3 AND NOT DEFINED Python3_EXECUTABLE)
     set(Python3_EXECUTABLE /usr/bin/python3)
   endif()
-  find_package(Python3 COMPONENTS Interpreter Development)
+  find_package(Python3 QUIET COMPONENTS Interpreter Development)
   if(Python3_FOUND AND NOT DEFINED PYTHON_EXECUTABLE)
     set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})  # pybind11's own interpreter lookup
   endif()
-  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
   if(pybind11_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
     add_subdirectory(python)
+    message(STATUS "Python module: for ${Python3_EXECUTABLE} ${Python3_VERSION}")
+  else()
+    message(STATUS "Python module: not built (needs python3-dev and pybind11-dev; scripts/install-deps.sh test)")
   endif()
 endif()
 
-# Install and export, so another project can find_package(usvplan).
+
+# The man page, made at build time from the CLI's own help (`usvplan --help` and each
+# subcommand's --help) with help2man (cmake/man.cmake). Built with `all` when help2man is there.
+find_program(HELP2MAN_EXECUTABLE help2man)
+if(HELP2MAN_EXECUTABLE AND NOT USVPLAN_SANITIZE AND NOT USVPLAN_FUZZ)
+  set(USVPLAN_MAN_PAGE ${PROJECT_BINARY_DIR}/man/usvplan.1.gz)
+  add_custom_command(OUTPUT ${USVPLAN_MAN_PAGE}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:usvplan_cli> -DHELP2MAN=${HELP2MAN_EXECUTABLE}
+            -DOUT=${USVPLAN_MAN_PAGE} -P ${PROJECT_SOURCE_DIR}/cmake/man.cmake
+    DEPENDS usvplan_cli ${PROJECT_SOURCE_DIR}/cmake/man.cmake
+    COMMENT "Man page usvplan.1 from usvplan --help (help2man)" VERBATIM)
+  add_custom_target(usvplan_man ALL DEPENDS ${USVPLAN_MAN_PAGE})
+  install(FILES ${USVPLAN_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  if(USVPLAN_BUILD_TESTS)
+    # The page has its title and a section for every subcommand (here: the main job's).
+    add_test(NAME man_page COMMAND sh -c "zcat '${USVPLAN_MAN_PAGE}' | grep -q '^\\.TH USVPLAN' && zcat '${USVPLAN_MAN_PAGE}' | grep -q '^\\.SS \"usvplan simulate\"'")
+    set_tests_properties(man_page PROPERTIES LABELS unit)
+  endif()
+else()
+  message(STATUS "Man page: not built (needs help2man; scripts/install-deps.sh package)")
+endif()
+
+# Everything `cmake --install` installs: `make package` builds this, not the tests.
+add_custom_target(usvplan_dist)
+add_dependencies(usvplan_dist usvplan usvplan_cli)
+if(TARGET usvplan_python)
+  add_dependencies(usvplan_dist usvplan_python)
+endif()
+if(TARGET usvplan_man)
+  add_dependencies(usvplan_dist usvplan_man)
+endif()
+
+# Install and export, so another project can find_package(usvplan CONFIG REQUIRED) and link
+# usvplan::usvplan (examples/consumer; docs/install.md).
 install(TARGETS usvplan EXPORT usvplanTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS usvplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/usvplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/usvplan/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/usvplan)
 install(EXPORT usvplanTargets NAMESPACE usvplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan)
+# The scenarios (with the coast demo's data and the encounter set): relative file names inside
+# them resolve against each scenario's folder, so the tree is installed as it is.
+set(USVPLAN_INSTALL_SCENARIODIR ${CMAKE_INSTALL_DATADIR}/usvplan/scenarios)
+install(DIRECTORY scenarios/ DESTINATION ${USVPLAN_INSTALL_SCENARIODIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md" PATTERN "bench-results" EXCLUDE)
+install(DIRECTORY docs/img DESTINATION ${CMAKE_INSTALL_DOCDIR})
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/usvplanConfig.cmake.in ${PROJECT_BINARY_DIR}/usvplanConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan)
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/usvplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan
+  PATH_VARS USVPLAN_INSTALL_SCENARIODIR)
+# 0.x: a minor release may break the API, so only the same minor version is compatible.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/usvplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+else()
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/usvplanConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+endif()
 install(FILES ${PROJECT_BINARY_DIR}/usvplanConfig.cmake ${PROJECT_BINARY_DIR}/usvplanConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/usvplan)
+
+# The Debian package (`make package`: usvplan_<version>_amd64.deb; docs/install.md). Installed
+# under /usr. Its dependencies on shared libraries are computed from what the library, the CLI
+# and the Python module link (dpkg-shlibdeps), not kept by hand.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME usvplan)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGE_DESCRIPTION "Plans and simulates the voyage of an unmanned surface vessel through ocean currents,
+islands and moving ships: COC-RRT* and its baselines, DWA with COLREGs, a 3-DOF vessel model and
+the simulator of Yu et al.'s three scenes. The package holds the usvplan program, the shared
+library with its headers and CMake package (find_package(usvplan)), the Python module for
+/usr/bin/python3, the scenarios (/usr/share/usvplan/scenarios) and the documentation.")
+set(CPACK_PACKAGE_CONTACT "usvplan maintainers <maintainers@users.noreply.usvplan.example>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+# dpkg-shlibdeps sees shared libraries only. The Python module also needs the interpreter it
+# was built for and NumPy, which it imports at run time: those two are named by hand.
+if(TARGET usvplan_python)
+  math(EXPR _py_next "${Python3_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_py_next}), python3-numpy")
+endif()
+# The headers' own dependencies, for building against the library (find_package(usvplan)).
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libboost-dev, nlohmann-json3-dev, libfmt-dev, cmake, g++, python-cartopy-data")
+include(CPack)

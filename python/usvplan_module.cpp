@@ -16,6 +16,7 @@
 #include "usvplan/io/scenario_loader.hpp"
 #include "usvplan/io/sim_json.hpp"
 #include "usvplan/sim/simulator.hpp"
+#include "usvplan/version.hpp"
 
 namespace py = pybind11;
 using namespace usvplan;
@@ -77,6 +78,8 @@ Load a scenario, plan a global route, simulate a voyage:
 
 Units are SI (m, s, m/s, rad); x east, y north; angles counter-clockwise from east.
 Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].velocity").)doc";
+  // The library's version, from project() in CMakeLists.txt (usvplan/version.hpp).
+  m.attr("__version__") = USVPLAN_VERSION;
 
   // InputError (bad input) -> ValueError; other usvplan errors -> RuntimeError.
   py::register_exception_translator([](std::exception_ptr p) {

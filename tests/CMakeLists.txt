@@ -8,6 +8,10 @@ if(NOT USVPLAN_HAVE_GDAL)
 endif()
 add_executable(usvplan_tests ${USVPLAN_TEST_SOURCES})
 target_link_libraries(usvplan_tests PRIVATE usvplan GTest::gtest_main usvplan_options)
+# The reader tests write their own Shapefiles with shapelib: libusvplan is shared and keeps its
+# dependencies private, so the tests link what they call themselves.
+target_include_directories(usvplan_tests SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
+target_link_libraries(usvplan_tests PRIVATE ${SHAPELIB_LIBRARY})
 if(USVPLAN_HAVE_GDAL)
   target_link_libraries(usvplan_tests PRIVATE GDAL::GDAL)
 endif()

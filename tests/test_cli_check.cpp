@@ -15,6 +15,7 @@
 
 #include "cli_support.hpp"
 #include "usvplan/core/rng.hpp"
+#include "usvplan/version.hpp"
 
 namespace {
 
@@ -213,6 +214,17 @@ TEST(CliCheck, InfeasibleStraightLineIsNullInJson) {
   EXPECT_EQ(j.at("straight_line").at("feasible"), false);
   EXPECT_EQ(j.at("current").at("exceeds_vessel_speed"), true);
   EXPECT_EQ(j.at("current").at("kind"), "uniform");
+}
+
+// The version comes from project() in CMakeLists.txt through the generated usvplan/version.hpp,
+// nowhere else: the CLI reports what the headers (and the package) say.
+TEST(CliVersion, ReportsTheProjectVersion) {
+  const CliRun r = cli_test::runCli("--version", scratchDir());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), std::string("usvplan ") + USVPLAN_VERSION);
+  EXPECT_EQ(std::string(usvplan::kVersion), std::to_string(USVPLAN_VERSION_MAJOR) + "." +
+                                                std::to_string(USVPLAN_VERSION_MINOR) + "." +
+                                                std::to_string(USVPLAN_VERSION_PATCH));
 }
 
 }  // namespace

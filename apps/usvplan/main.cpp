@@ -8,19 +8,20 @@
 #include "commands.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/io/coastline_reader.hpp"
+#include "usvplan/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"usvplan: current-aware, COLREGs-aware path planning and simulation for unmanned surface vessels"};
   app.require_subcommand(1);
-  // The version and the optional parts this build has (CMake options USVPLAN_WITH_OMPL and
-  // USVPLAN_WITH_GDAL).
+  // The version (project() in CMakeLists.txt, through the generated usvplan/version.hpp) and the
+  // optional parts this build has (CMake options USVPLAN_WITH_OMPL and USVPLAN_WITH_GDAL).
 #ifdef USVPLAN_HAVE_OMPL
   const std::string ompl = "yes";
 #else
   const std::string ompl = "no (-DUSVPLAN_WITH_OMPL=OFF)";
 #endif
   const std::string gdal = usvplan::s57Support();
-  app.set_version_flag("--version", "usvplan 0.1.0\noptional parts: OMPL peer planners: " + ompl +
+  app.set_version_flag("--version", std::string("usvplan ") + USVPLAN_VERSION + "\noptional parts: OMPL peer planners: " + ompl +
                                         "; S-57 charts: " + (gdal.empty() ? "no (built without GDAL)" : "yes, " + gdal));
 
   std::vector<std::pair<CLI::App*, usvplan::cli::Runner>> commands;

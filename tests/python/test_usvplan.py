@@ -14,6 +14,13 @@ def run_cli(cli, *args):
     return out
 
 
+def test_version_is_the_clis(cli):
+    # One version (project() in CMakeLists.txt): the module reports what `usvplan --version` does.
+    first = run_cli(cli, "--version").stdout.splitlines()[0]
+    assert first == f"usvplan {usvplan.__version__}"
+    assert all(part.isdigit() for part in usvplan.__version__.split(".")) and usvplan.__version__.count(".") == 2
+
+
 def test_load_scenario_reads_scene1(scenes):
     s = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
     assert s.name == "scene1-currents"
