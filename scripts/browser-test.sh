@@ -26,7 +26,7 @@ chromium="${CHROMIUM:-/usr/bin/chromium}"
 # The pinned playwright-core (tests/package-lock.json; 1.61.x, the last that runs on Debian 12's
 # nodejs 18) is installed when it is missing or another version is there.
 want=$(sed -n '/"node_modules\/playwright-core"/,/}/s/.*"version": *"\([^"]*\)".*/\1/p' "$root/tests/package-lock.json")
-have=$(sed -n 's/.*"version": *"\([^"]*\)".*/\1/p' "$root/tests/node_modules/playwright-core/package.json" 2>/dev/null | head -1)
+have=$(sed -n 's/.*"version": *"\([^"]*\)".*/\1/p' "$root/tests/node_modules/playwright-core/package.json" 2>/dev/null | head -1 || true)
 if [ "$have" != "$want" ]; then
   echo "browser-test: installing playwright-core $want (tests/package-lock.json)"
   (cd "$root/tests" && npm ci --no-audit --no-fund --loglevel=error)
