@@ -217,16 +217,6 @@ else()
   message(STATUS "Man page: not built (needs help2man; scripts/install-deps.sh package)")
 endif()
 
-# Everything `cmake --install` installs: `make package` builds this, not the tests.
-add_custom_target(usvplan_dist)
-add_dependencies(usvplan_dist usvplan usvplan_cli)
-if(TARGET usvplan_python)
-  add_dependencies(usvplan_dist usvplan_python)
-endif()
-if(TARGET usvplan_man)
-  add_dependencies(usvplan_dist usvplan_man)
-endif()
-
 # Install and export, so another project can find_package(usvplan CONFIG REQUIRED) and link
 # usvplan::usvplan (examples/consumer; docs/install.md).
 install(TARGETS usvplan EXPORT usvplanTargets

@@ -63,10 +63,12 @@ bench: deps-test configure-test
 	bash scripts/run-benchmarks.sh $(BUILD)
 
 # The Debian package usvplan_<version>_amd64.deb (CPack's DEB generator; docs/install.md) in the
-# project root: builds what `cmake --install` installs (library, CLI, Python module, man page),
-# not the tests.
+# project root. CPack installs from the configured tree after building it (its `preinstall` builds
+# `all`, one job at a time, hence the parallel build first); with the build and package groups
+# alone that is the library, the CLI, the Python module and the man page.
 package: deps-package configure
-	cmake --build $(BUILD) -j$(JOBS) --target usvplan_dist
+	cmake --build $(BUILD) -j$(JOBS)
+	rm -f $(BUILD)/packages/usvplan_*.deb
 	cd $(BUILD) && cpack -G DEB -B $(CURDIR)/$(BUILD)/packages
 	cp $(BUILD)/packages/usvplan_*_amd64.deb .
 	@ls -l usvplan_*_amd64.deb
