@@ -11,7 +11,7 @@ project(usvplan_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(usvplan 0.2 CONFIG REQUIRED)
+find_package(usvplan CONFIG REQUIRED)
 message(STATUS "usvplan ${usvplan_VERSION} from ${usvplan_DIR}; scenarios in ${usvplan_SCENARIO_DIR}")
 
 add_executable(plan_scene1 plan_scene1.cpp)
