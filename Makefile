@@ -30,7 +30,7 @@ configure-test:
 
 # Everything the configured tree has (library, CLI, and tests, benchmarks, Python module and man
 # page when their packages are there).
-build: deps configure
+build: deps-test configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 # The main job: validate scene 3, simulate it (COC-RRT* + the proposed local planner), write
