@@ -33,10 +33,15 @@ option(USVPLAN_BUILD_BENCH "Build the benchmarks (default: on when Google Benchm
 option(USVPLAN_WITH_OMPL "Build the OMPL peer planners" ON)
 option(USVPLAN_WITH_PYTHON "Build the Python module (needs pybind11)" ON)
 option(USVPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
-# GDAL/OGR (Debian libgdal-dev) reads S-57 electronic charts as coastlines (src/io/ogr_coastline.cpp).
+# GDAL/OGR (Debian libgdal-dev) reads S-57 electronic charts as coastlines (src/data/ogr_coastline.cpp).
 # AUTO: use it when find_package(GDAL) finds it; ON: required; OFF: never (S-57 files are refused).
 set(USVPLAN_WITH_GDAL AUTO CACHE STRING "Read S-57 charts with GDAL: AUTO (if found), ON (required) or OFF")
 set_property(CACHE USVPLAN_WITH_GDAL PROPERTY STRINGS AUTO ON OFF)
+# libgps (Debian libgps-dev, gpsd's client library) connects `usvplan live` to gpsd
+# (src/live/gpsd_*.cpp). AUTO: use it when pkg-config finds it; ON: required; OFF: never (the
+# gpsd client and its tests are left out; the NMEA, AIVDM, UDP and plausibility code stays).
+set(USVPLAN_WITH_GPSD AUTO CACHE STRING "Connect to gpsd with libgps: AUTO (if found), ON (required) or OFF")
+set_property(CACHE USVPLAN_WITH_GPSD PROPERTY STRINGS AUTO ON OFF)
 
 include(GNUInstallDirs)
 
@@ -46,6 +51,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# pugixml (Debian libpugixml-dev): the GPX/KML route writers and the GPX stations reader
+# (src/report/route_export.cpp, src/data/gpx_reader.cpp).
+find_package(pugixml REQUIRED)
 find_package(netCDF REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
@@ -77,6 +85,25 @@ if(GDAL_FOUND AND NOT USVPLAN_WITH_GDAL_MODE MATCHES "^(OFF|NO|FALSE|N|0|IGNORE|
 else()
   set(USVPLAN_HAVE_GDAL OFF)
   message(STATUS "S-57 charts: without GDAL (USVPLAN_WITH_GDAL=${USVPLAN_WITH_GDAL}; Debian package libgdal-dev)")
+endif()
+string(TOUPPER "${USVPLAN_WITH_GPSD}" USVPLAN_WITH_GPSD_MODE)
+if(USVPLAN_WITH_GPSD_MODE STREQUAL "AUTO")
+  pkg_check_modules(LIBGPS QUIET IMPORTED_TARGET libgps)
+elseif(USVPLAN_WITH_GPSD_MODE MATCHES "^(ON|YES|TRUE|Y|1)$")
+  pkg_check_modules(LIBGPS IMPORTED_TARGET libgps)
+  if(NOT LIBGPS_FOUND)
+    message(FATAL_ERROR "USVPLAN_WITH_GPSD=ON but libgps was not found (pkg-config libgps). On Debian: apt-get install "
+                        "libgps-dev (or run scripts/install-deps.sh), or configure with -DUSVPLAN_WITH_GPSD=OFF")
+  endif()
+elseif(NOT USVPLAN_WITH_GPSD_MODE MATCHES "^(OFF|NO|FALSE|N|0|IGNORE|NOTFOUND)$")
+  message(FATAL_ERROR "USVPLAN_WITH_GPSD must be AUTO, ON or OFF, not '${USVPLAN_WITH_GPSD}'")
+endif()
+if(LIBGPS_FOUND AND NOT USVPLAN_WITH_GPSD_MODE MATCHES "^(OFF|NO|FALSE|N|0|IGNORE|NOTFOUND)$")
+  set(USVPLAN_HAVE_GPSD ON)
+  message(STATUS "gpsd client: with libgps ${LIBGPS_VERSION}")
+else()
+  set(USVPLAN_HAVE_GPSD OFF)
+  message(STATUS "gpsd client: without libgps (USVPLAN_WITH_GPSD=${USVPLAN_WITH_GPSD}; Debian package libgps-dev)")
 endif()
 
 # Warnings and sanitizers apply to our own targets only.
@@ -110,7 +137,10 @@ if(NOT USVPLAN_WITH_OMPL)
   list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/global/ompl_.*\\.cpp$")
 endif()
 if(NOT USVPLAN_HAVE_GDAL)
-  list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/io/ogr_.*\\.cpp$")
+  list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/data/ogr_.*\\.cpp$")
+endif()
+if(NOT USVPLAN_HAVE_GPSD)
+  list(FILTER USVPLAN_SOURCES EXCLUDE REGEX ".*/src/live/gpsd_.*\\.cpp$")
 endif()
 # A shared library (libusvplan.so.MAJOR.MINOR while the major version is 0: every 0.x release may
 # change the ABI), so that its private dependencies (yaml-cpp, netCDF, cairo, PROJ, NLopt,
@@ -138,7 +168,7 @@ target_include_directories(usvplan PUBLIC
 target_include_directories(usvplan SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
 target_link_libraries(usvplan
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ PkgConfig::NLOPT ${SHAPELIB_LIBRARY}
+  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ PkgConfig::NLOPT ${SHAPELIB_LIBRARY} pugixml::pugixml
           $<BUILD_INTERFACE:usvplan_options>)
 
 if(USVPLAN_WITH_OMPL)
@@ -152,6 +182,11 @@ endif()
 if(USVPLAN_HAVE_GDAL)
   target_link_libraries(usvplan PRIVATE GDAL::GDAL)
   target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_GDAL=1)
+endif()
+
+if(USVPLAN_HAVE_GPSD)
+  target_link_libraries(usvplan PRIVATE PkgConfig::LIBGPS)
+  target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_GPSD=1)
 endif()
 
 # The command-line program.

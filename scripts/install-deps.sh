@@ -21,6 +21,8 @@ BUILD_PACKAGES=(
   # core libraries (DESIGN.md, "Dependencies")
   libeigen3-dev libboost-dev libnanoflann-dev libyaml-cpp-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libspdlog-dev
+  # XML for the GPX/KML route writers and the GPX stations reader (docs/routes.md)
+  libpugixml-dev
   # pictures
   libcairo2-dev
   # derivative-free optimisers of `usvplan tune`
@@ -32,6 +34,9 @@ BUILD_PACKAGES=(
   libgdal-dev
   # OMPL peer planners (USVPLAN_WITH_OMPL, on by default)
   libompl-dev
+  # live mode: gpsd's client library, which `usvplan live` reads gpsd with (USVPLAN_WITH_GPSD=AUTO
+  # uses it when present; without it the gpsd client and its tests are left out)
+  libgps-dev
 )
 
 TEST_PACKAGES=(
@@ -48,6 +53,12 @@ TEST_PACKAGES=(
   chromium nodejs npm
   # SVG well-formedness check in tests/test_plot.cpp (optional there: it has its own check too)
   libxml2-utils
+  # route round trips through a client that is not ours (scripts/test-parts/route-clients.sh;
+  # GDAL's ogrinfo comes with gdal-bin above)
+  gpsbabel
+  # live mode tests: the gpsd daemon the tests start on a loopback port (never as a system
+  # service), and gpsd-clients for gpsdecode (the AIVDM reference decoder) and gpsfake
+  gpsd gpsd-clients
   # the man page, made from `usvplan --help` (built with the rest of the tree)
   help2man
 )

@@ -1,5 +1,6 @@
 // usvplan plan SCENARIO [--planner NAME[,NAME...]] [--seed N] [--iterations N] [--time-limit S]
 //                       [--start x,y] [--goal x,y] [--json F|-] [--gap] [--tree] [--svg F] [--png F]
+//                       [--export F.gpx|.kml|.geojson|.plan|.waypoints]
 // Plans with one or more global planners (each from a fresh generator seeded with --seed, so a
 // planner's result does not depend on the others listed) and reports DESIGN.md's JSON record
 // per planner: one object for one planner, an array for several. Exit 1 when any planner finds
@@ -22,12 +23,14 @@
 
 #include "commands.hpp"
 #include "usvplan/core/error.hpp"
-#include "usvplan/core/params.hpp"
+#include "usvplan/sim/parameter_catalog.hpp"
+#include "usvplan/sim/simulator.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
-#include "usvplan/io/plan_json.hpp"
-#include "usvplan/io/plot.hpp"
-#include "usvplan/io/scenario_loader.hpp"
+#include "usvplan/report/plan_json.hpp"
+#include "usvplan/report/plot.hpp"
+#include "usvplan/data/scenario_loader.hpp"
+#include "usvplan/report/route_from_run.hpp"
 
 namespace usvplan::cli {
 namespace {
@@ -43,6 +46,7 @@ struct PlanOptions {
   std::string start, goal;
   std::string json;
   std::string svg, png;
+  std::string export_file;
   bool gap{false};
   bool tree{false};
   bool no_timings{false};
@@ -98,11 +102,11 @@ struct Fnv1a {
 /// under out/.cache/ (it takes seconds; the key hashes everything it depends on).
 PlanResult referenceResult(const std::string& scenario_file, const Scenario& s, const PlanRequest& base) {
   Fnv1a key;
-  key.add("usvplan reference cache 1");
+  key.add("usvplan reference cache 2");
   key.add(readFile(scenario_file));
   key.add(fmt::format("{:.17g},{:.17g}>{:.17g},{:.17g}~{:.17g}@{:.17g}", base.start.x, base.start.y, base.goal.x,
                       base.goal.y, base.goal_tolerance, base.t0));
-  for (const ParamInfo& p : parameterTable()) key.add(fmt::format("{}={:.17g}", p.name, s.params.*(p.member)));
+  for (const ParamInfo* p : allParameters()) key.add(fmt::format("{}={:.17g}", p->name, effectiveValue(*p, s.params)));
   const std::filesystem::path dir = "out/.cache";
   const std::filesystem::path file = dir / fmt::format("reference-{:016x}.json", key.h);
 
@@ -159,10 +163,11 @@ int runPlan(const PlanOptions& o) {
   const std::vector<std::string> names = splitNames(o.planners);
 
   const Scenario scenario = loadScenario(o.scenario).withStartGoal(start, goal);
+  if (!o.export_file.empty()) checkRouteExport(o.export_file, scenario);
   std::vector<std::unique_ptr<GlobalPlanner>> planners;
   for (const std::string& n : names) planners.push_back(makeGlobalPlanner(n, scenario.params));
 
-  PlanRequest request = PlanRequest::fromScenario(scenario);
+  PlanRequest request = voyagePlanRequest(scenario);
   request.budget.iterations = o.iterations;
   request.budget.time_limit = o.time_limit;
   request.record_tree = o.tree;
@@ -178,7 +183,7 @@ int runPlan(const PlanOptions& o) {
     std::optional<PlanResult> reference;
     for (const PlanResult& r : results)
       if (r.planner == "reference" && !o.iterations && !o.time_limit) reference = r;
-    if (!reference) reference = referenceResult(o.scenario, scenario, PlanRequest::fromScenario(scenario));
+    if (!reference) reference = referenceResult(o.scenario, scenario, voyagePlanRequest(scenario));
     for (std::size_t i = 0; i < results.size(); ++i)
       if (results[i].feasible && reference->feasible && reference->sailing_time > 0.0)
         gaps[i] = results[i].sailing_time / reference->sailing_time - 1.0;
@@ -212,6 +217,9 @@ int runPlan(const PlanOptions& o) {
     }
   }
   if (!o.svg.empty() || !o.png.empty()) drawPlanPictures(scenario, results, o.svg, o.png);
+  if (!o.export_file.empty())
+    if (const std::string warning = exportPlanRoute(o.export_file, scenario, results.front()); !warning.empty())
+      std::cerr << warning << '\n';
 
   int code = 0;
   for (const PlanResult& r : results)
@@ -228,9 +236,8 @@ Runner registerPlan(CLI::App& app) {
   auto* sub = app.add_subcommand("plan", "Plan a global path with one or more planners");
   auto opt = std::make_shared<PlanOptions>();
   sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
-  std::string known;
-  for (const auto& n : globalPlannerNames()) known += (known.empty() ? "" : ", ") + n;
-  sub->add_option("--planner", opt->planners, "Planner name, or several comma-separated (" + known + ")")
+  sub->add_option("--planner", opt->planners,
+                  "Planner name, or several comma-separated (" + joinNames(globalPlannerNames()) + ")")
       ->capture_default_str();
   sub->add_option("--seed", opt->seed, "Random seed: the same seed gives the same plan")->capture_default_str();
   sub->add_option("--iterations", opt->iterations, "Iteration / expansion budget (default: the planner's)");
@@ -244,6 +251,10 @@ Runner registerPlan(CLI::App& app) {
                 "Leave compute_time out of the JSON: the same seed then gives byte-identical output");
   sub->add_option("--svg", opt->svg, "Draw the plans into an SVG picture");
   sub->add_option("--png", opt->png, "Draw the plans into a PNG picture");
+  sub->add_option("--export", opt->export_file,
+                  "Write the route (start, path vertices, goal; the first --planner's) in degrees to F, the format by "
+                  "extension: .gpx .kml .geojson .plan (QGroundControl) .waypoints (Mission Planner); needs the "
+                  "scenario's origin (docs/routes.md)");
   return [opt]() { return runPlan(*opt); };
 }
 
