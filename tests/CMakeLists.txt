@@ -12,6 +12,10 @@ if(NOT USVPLAN_HAVE_GPSD)
 endif()
 add_executable(usvplan_tests ${USVPLAN_TEST_SOURCES})
 target_link_libraries(usvplan_tests PRIVATE usvplan GTest::gtest_main usvplan_options)
+# The reader tests write their own Shapefiles with shapelib: libusvplan is shared and keeps its
+# dependencies private, so the tests link what they call themselves.
+target_include_directories(usvplan_tests SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
+target_link_libraries(usvplan_tests PRIVATE ${SHAPELIB_LIBRARY})
 # The route tests parse the written GPX/KML back with pugixml.
 target_link_libraries(usvplan_tests PRIVATE pugixml::pugixml)
 if(USVPLAN_HAVE_GDAL)
