@@ -14,15 +14,21 @@ int main(int argc, char** argv) {
   CLI::App app{"usvplan: current-aware, COLREGs-aware path planning and simulation for unmanned surface vessels"};
   app.require_subcommand(1);
   // The version (project() in CMakeLists.txt, through the generated usvplan/version.hpp) and the
-  // optional parts this build has (CMake options USVPLAN_WITH_OMPL and USVPLAN_WITH_GDAL).
+  // optional parts this build has (CMake options USVPLAN_WITH_OMPL, USVPLAN_WITH_GDAL, USVPLAN_WITH_GPSD).
 #ifdef USVPLAN_HAVE_OMPL
   const std::string ompl = "yes";
 #else
   const std::string ompl = "no (-DUSVPLAN_WITH_OMPL=OFF)";
 #endif
   const std::string gdal = usvplan::s57Support();
+#ifdef USVPLAN_HAVE_GPSD
+  const std::string gpsd = "yes";
+#else
+  const std::string gpsd = "no (built without libgps)";
+#endif
   app.set_version_flag("--version", std::string("usvplan ") + USVPLAN_VERSION + "\noptional parts: OMPL peer planners: " + ompl +
-                                        "; S-57 charts: " + (gdal.empty() ? "no (built without GDAL)" : "yes, " + gdal));
+                                        "; S-57 charts: " + (gdal.empty() ? "no (built without GDAL)" : "yes, " + gdal) +
+                                        "; gpsd client: " + gpsd);
 
   std::vector<std::pair<CLI::App*, usvplan::cli::Runner>> commands;
   auto add = [&](usvplan::cli::Runner (*reg)(CLI::App&)) {
