@@ -313,6 +313,14 @@ class Value {
     if (!node_.IsScalar()) fail("expected text, got " + describe(node_));
     return node_.Scalar();
   }
+  /// `true` or `false`, plain (YAML 1.2's core schema; not yes/no/on/off).
+  bool boolean() const {
+    if (node_.IsScalar() && node_.Tag() == "?") {
+      if (node_.Scalar() == "true") return true;
+      if (node_.Scalar() == "false") return false;
+    }
+    fail("expected true or false, got " + describe(node_));
+  }
   /// One of `choices`; the message lists them.
   std::string choice(const std::vector<std::string_view>& choices) const {
     const std::string s = text();
@@ -580,7 +588,7 @@ void readObstacles(const Value& v, Draft& d) {
 
 void readShips(const Value& v, Draft& d) {
   for (const Value& item : v.items()) {
-    const MapReader m = item.map({"name", "radius", "start", "velocity", "waypoints", "speed"});
+    const MapReader m = item.map({"name", "radius", "start", "velocity", "waypoints", "speed", "ais", "ais_class"});
     Ship ship;
     const Value name = m.need("name");
     ship.name = name.text();
@@ -603,9 +611,45 @@ void readShips(const Value& v, Draft& d) {
       if (points.empty()) list.fail("needs at least 1 waypoint");
       ship.track = ShipTrack::waypoints(points, m.need("speed", kWhy).positive());
     }
+    // Read with `sensing:` only (docs/scenario-format.md, "sensing").
+    if (auto x = m.get("ais")) ship.ais = x->boolean();
+    if (auto x = m.get("ais_class")) ship.ais_class = x->choice({"A", "B"}) == "B" ? AisClass::B : AisClass::A;
     d.s.ships.push_back(std::move(ship));
     d.ship_name_where.push_back(name.where());
   }
+}
+
+/// `sensing: {ais: {...}, radar: {...}, seed}` (docs/scenario-format.md, "sensing"); every key
+/// optional. The upper bounds keep a run's report count and a filter's numbers sane.
+SensingSpec readSensing(const Value& v) {
+  const MapReader m = v.map({"ais", "radar", "seed"});
+  SensingSpec s;
+  if (auto x = m.get("ais")) {
+    const MapReader a = x->map({"interval", "latency", "position_sigma", "velocity_sigma", "dropout"});
+    if (auto i = a.get("interval")) {
+      std::string why;
+      if (i->node().IsScalar() && i->node().Scalar() == "auto")
+        s.ais.interval.reset();
+      else if (parseNumber(i->node(), why))
+        s.ais.interval = i->inRange(0.1, 3600.0);
+      else
+        i->fail("expected a number of seconds or auto, got " + describe(i->node()));
+    }
+    if (auto y = a.get("latency")) s.ais.latency = y->inRange(0.0, 600.0);
+    if (auto y = a.get("position_sigma")) s.ais.position_sigma = y->inRange(0.0, 1e4);
+    if (auto y = a.get("velocity_sigma")) s.ais.velocity_sigma = y->inRange(0.0, 100.0);
+    if (auto y = a.get("dropout")) s.ais.dropout = y->inRange(0.0, 1.0);
+  }
+  if (auto x = m.get("radar")) {
+    const MapReader r = x->map({"range", "sweep", "position_sigma"});
+    RadarSensingSpec radar;
+    if (auto y = r.get("range")) radar.range = y->inRange(1.0, 1e5);
+    if (auto y = r.get("sweep")) radar.sweep = y->inRange(0.1, 600.0);
+    if (auto y = r.get("position_sigma")) radar.position_sigma = y->inRange(0.0, 1e4);
+    s.radar = radar;
+  }
+  if (auto x = m.get("seed")) s.seed = x->unsignedInteger();
+  return s;
 }
 
 GeoOrigin readOrigin(const Value& v) {
@@ -822,7 +866,8 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   const Value root(ctx, root_node, Where{"", -1});
   if (!root_node.IsMap()) root.fail("expected a mapping of scenario keys at the top level, got " + describe(root_node));
   const MapReader m = root.map({"format", "name", "description", "bounds", "start", "goal", "vessel", "current",
-                                "obstacles", "ships", "origin", "planner", "local_planners", "coastlines", "ais"},
+                                "obstacles", "ships", "origin", "planner", "local_planners", "coastlines", "ais",
+                                "sensing"},
                                /*check_unknown=*/false);
   // The format comes first: a newer file's keys are unknown to us because of its format.
   const Value format = m.need("format");
@@ -844,6 +889,7 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   if (auto x = m.get("obstacles")) readObstacles(*x, d);
   if (auto x = m.get("ships")) readShips(*x, d);
   if (auto x = m.get("origin")) d.s.origin = readOrigin(*x);
+  if (auto x = m.get("sensing")) d.s.sensing = readSensing(*x);
   if (auto x = m.get("planner")) readPlanner(*x, d.s.params);
   if (auto x = m.get("local_planners")) readLocalPlanners(*x, d.s.local_planners);
   real.coastlines = m.get("coastlines");

@@ -27,6 +27,44 @@ std::vector<Vec2> trackPositions(const SimResult& r) {
   return track;
 }
 
+/// The `sensing` object (docs/simulation.md, "Sensing"): the settings echoed, then per ship the
+/// counts and the errors of the track the planner used.
+nlohmann::json sensingJson(const SensingSummary& s, const SimJsonOptions& options) {
+  const AisSensingSpec& a = s.spec.ais;
+  nlohmann::json ais{{"interval", a.interval ? nlohmann::json(*a.interval) : nlohmann::json("auto")},
+                     {"latency", a.latency},
+                     {"position_sigma", a.position_sigma},
+                     {"velocity_sigma", a.velocity_sigma},
+                     {"dropout", a.dropout}};
+  nlohmann::json radar = nullptr;
+  if (s.spec.radar)
+    radar = {{"range", s.spec.radar->range}, {"sweep", s.spec.radar->sweep}, {"position_sigma", s.spec.radar->position_sigma}};
+  nlohmann::json tracker = nlohmann::json::object();
+  ParamValues values;
+  TrackerParams::table().store(s.tracker, values);
+  for (const auto& [name, value] : values.all()) tracker[name] = value;
+  nlohmann::json ships = nlohmann::json::array();
+  for (const ShipSensingRecord& r : s.ships)
+    ships.push_back({{"ship", r.ship},
+                     {"ais", r.ais},
+                     {"reports", r.reports},
+                     {"lost", r.lost},
+                     {"radar_detections", r.radar_detections},
+                     {"late_reports", r.late_reports},
+                     {"discarded_reports", r.discarded_reports},
+                     {"tracked_cycles", r.tracked_cycles},
+                     {"track_drops", r.track_drops},
+                     {"position_rmse", finiteOrNull(r.position_rmse)},
+                     {"velocity_rmse", finiteOrNull(r.velocity_rmse)},
+                     {"max_position_error", finiteOrNull(r.max_position_error)}});
+  nlohmann::json j{{"settings", {{"ais", std::move(ais)}, {"radar", std::move(radar)}, {"seed", s.spec.seed},
+                                 {"tracker", std::move(tracker)}}},
+                   {"cycles", s.cycles},
+                   {"ships", std::move(ships)}};
+  if (options.timings) j["compute_time"] = finiteOrNull(s.compute_time);
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json simResultToJson(const SimResult& r, const Scenario* scenario, const SimJsonOptions& options) {
@@ -94,6 +132,7 @@ nlohmann::json simResultToJson(const SimResult& r, const Scenario* scenario, con
                       {"message", fp.message}};
   if (options.timings) plan["compute_time"] = finiteOrNull(fp.compute_time);
   j["first_plan"] = std::move(plan);
+  if (r.sensing) j["sensing"] = sensingJson(*r.sensing, options);
 
   if (scenario && scenario->origin) {
     // The same positions in WGS84 degrees, through the projection the loader used.

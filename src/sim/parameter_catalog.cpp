@@ -10,6 +10,7 @@
 #include "usvplan/global/planner.hpp"
 #include "usvplan/local/critics.hpp"
 #include "usvplan/local/planner.hpp"
+#include "usvplan/local/tracker_params.hpp"
 #include "usvplan/sim/judge_params.hpp"
 #include "usvplan/sim/sim_params.hpp"
 
@@ -34,6 +35,7 @@ std::vector<const ParamGroup*> parameterGroups() {
   for (const CriticEntry& e : criticRegistry().entries())
     for (const ParamGroup* g : e.params) addOnce(groups, g);
   addOnce(groups, &SimParams::group());
+  addOnce(groups, &TrackerParams::group());  // the simulator's sense stage, with `sensing:`
   addOnce(groups, &JudgeParams::group());
   return groups;
 }

@@ -14,6 +14,7 @@
 #include "usvplan/sim/collision.hpp"
 #include "usvplan/sim/colregs_judge.hpp"
 #include "usvplan/sim/encounter_metrics.hpp"
+#include "usvplan/sim/sensing.hpp"
 
 namespace usvplan {
 namespace {
@@ -154,6 +155,19 @@ Simulation::Simulation(const Scenario& sc, GlobalPlanner& global, LocalPlanner& 
                      fmt::format("{} ships over {:.0f} control steps is {:.3g} ship-steps; at most {:.0f} are allowed "
                                  "(fewer ships, e.g. ais.max_ships, or a shorter planner.sim_time_limit)",
                                  sc.ships.size(), n_steps, static_cast<double>(sc.ships.size()) * n_steps, kMaxShipSteps));
+  if (sc.sensing) {
+    // The sensors' reports are generated as the run goes: bound them like the ship-steps.
+    const double ais_rate = 1.0 / sc.sensing->ais.interval.value_or(2.0);  // auto: at most every 2 s
+    const double radar_rate = sc.sensing->radar ? 1.0 / sc.sensing->radar->sweep : 0.0;
+    const double reports = static_cast<double>(sc.ships.size()) * P.sim_time_limit * (ais_rate + radar_rate);
+    if (reports > kMaxSensorReports)
+      throw InputError(sc.file.string(), sc.sensing->radar && radar_rate > ais_rate ? "sensing.radar.sweep" : "sensing.ais.interval",
+                       fmt::format("{} ships over {} s is {:.3g} sensor reports; at most {:.0f} are allowed (a longer "
+                                   "interval or sweep, fewer ships, or a shorter planner.sim_time_limit)",
+                                   sc.ships.size(), P.sim_time_limit, reports, kMaxSensorReports));
+    sensed_ = std::make_unique<SensedTraffic>(sc, TrackerParams::from(sc.params));
+    res_.sensing = sensed_->summary();
+  }
 
   model_ = makeVesselModel(sc.vessel);
   res_.global_planner = global_.name();
@@ -274,16 +288,23 @@ void Simulation::replan(double t) {
   }
 }
 
-// --- sensing: what the local planner is told of the traffic (every ship, exactly) and of itself
+// --- sensing: what the local planner is told of the traffic and of itself (exactly). Without
+// `sensing:` every ship's true state; with it, the tracks built from AIS and radar reports.
 void Simulation::sense(double t) {
   context_ = LocalContext{};
   context_.scenario = &sc_;
   context_.model = model_.get();
   context_.t = t;
   context_.own = own_;
-  context_.ships.reserve(sc_.ships.size());
-  for (std::size_t i = 0; i < sc_.ships.size(); ++i)
-    context_.ships.push_back({sc_.ships[i].name, sc_.ships[i].radius, ships_now_[i].position, ships_now_[i].velocity});
+  if (sensed_) {
+    const Stopwatch sw;
+    sensed_->sense(t, own_.position, ships_now_, context_.ships, res_.events);
+    sensing_compute_time_ += sw.cpu();
+  } else {
+    context_.ships.reserve(sc_.ships.size());
+    for (std::size_t i = 0; i < sc_.ships.size(); ++i)
+      context_.ships.push_back({sc_.ships[i].name, sc_.ships[i].radius, ships_now_[i].position, ships_now_[i].velocity});
+  }
   context_.global_path = &guidance_->path();
   context_.path_index = guidance_->nextVertex();
   context_.lookahead = guidance_->aim(own_.position);
@@ -379,6 +400,10 @@ const SimResult& Simulation::finish() {
   finished_ = true;
   if (options_.progress) options_.progress(res_.sailing_time, params_.sim_time_limit);
   res_.collisions = static_cast<int>(res_.collision_events.size());
+  if (sensed_) {
+    res_.sensing = sensed_->summary();
+    res_.sensing->compute_time = sensing_compute_time_;
+  }
   judge();
   res_.compute_time = res_.global_compute_time + res_.local_compute_time;
   if (res_.reached_goal) res_.events.push_back({res_.sailing_time, "goal reached"});

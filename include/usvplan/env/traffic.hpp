@@ -34,10 +34,16 @@ class ShipTrack {
   bool extrapolate_{false};
 };
 
+/// The AIS transponder class (ITU-R M.1371-5): A (SOLAS ships) or B "CS" (smaller craft).
+enum class AisClass { A, B };
+
 struct Ship {
   std::string name;
   double radius{0};
   ShipTrack track;
+  /// Transmits AIS (read only when the scenario has `sensing:`); false: seen only by radar.
+  bool ais{true};
+  AisClass ais_class{AisClass::A};
   ShipState at(double t) const { return track.at(t); }
 };
 

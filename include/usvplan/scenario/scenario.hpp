@@ -12,6 +12,7 @@
 #include "usvplan/env/current.hpp"
 #include "usvplan/env/obstacles.hpp"
 #include "usvplan/env/traffic.hpp"
+#include "usvplan/scenario/sensing.hpp"
 #include "usvplan/vessel/spec.hpp"
 
 namespace usvplan {
@@ -57,6 +58,8 @@ struct Scenario {
   ObstacleMap islands;           ///< real outlines: collisions
   ObstacleMap inflated_islands;  ///< eq. 2 outlines: planning
   ShipTraffic ships;
+  /// The `sensing:` block; absent: the local planner sees every ship's true state.
+  std::optional<SensingSpec> sensing;
   std::optional<GeoOrigin> origin;
   /// The UTC instant of t = 0 (seconds since 1970-01-01T00:00:00Z) when real data (a NetCDF
   /// time axis, AIS reports, a start_time key) fixed it; see docs/real-data.md.

@@ -13,7 +13,7 @@
 namespace usvplan {
 
 /// Each group once: the global planners', the local planners' and the critics' groups in
-/// registry order, then the simulator's and the judge's.
+/// registry order, then the simulator's, the ship tracker's (read with `sensing:`) and the judge's.
 std::vector<const ParamGroup*> parameterGroups();
 /// The parameter named `name`, or null.
 const ParamInfo* findParameter(const std::string& name);

@@ -3,12 +3,15 @@
 // Tables 6-8, the encounters with their COLREGs verdicts and the event log. The JSON writer
 // (report/sim_json.hpp), the pictures and the Python module read it.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "usvplan/core/vec2.hpp"
 #include "usvplan/global/planner.hpp"
+#include "usvplan/local/tracker_params.hpp"
+#include "usvplan/scenario/sensing.hpp"
 
 namespace usvplan {
 
@@ -41,6 +44,33 @@ struct EncounterRecord {
   std::string reason;    ///< why not compliant (empty when compliant)
 };
 
+/// One ship as the sensors saw it and the tracker followed it (docs/simulation.md, "Sensing").
+/// The errors compare the track the local planner was given with the truth, over the control
+/// cycles in which the ship had a track (NaN when it never had one).
+struct ShipSensingRecord {
+  std::string ship;
+  bool ais{true};               ///< transmits AIS
+  long reports{0};              ///< AIS reports received
+  long lost{0};                 ///< AIS reports lost (dropout)
+  long radar_detections{0};
+  long late_reports{0};         ///< reports older than the track's newest, filtered in their place
+  long discarded_reports{0};    ///< reports too late for track_reorder_window
+  long tracked_cycles{0};       ///< control cycles with a track
+  long track_drops{0};          ///< tracks dropped for silence
+  double position_rmse{0};      ///< m, root mean square of |track - truth| over tracked cycles
+  double velocity_rmse{0};      ///< m/s, likewise
+  double max_position_error{0}; ///< m
+};
+
+/// What `sensing:` did over a run.
+struct SensingSummary {
+  SensingSpec spec;
+  TrackerParams tracker;
+  long cycles{0};  ///< control cycles sensed
+  std::vector<ShipSensingRecord> ships;
+  double compute_time{0};  ///< CPU s of the sensors and the tracker together
+};
+
 struct SimResult {
   std::string global_planner, local_planner;
   std::uint64_t seed{0};
@@ -64,6 +94,8 @@ struct SimResult {
   std::vector<double> replan_times;  ///< s, when each successful replan happened
   std::string vessel_model;          ///< "kinematic" or "3dof"
   std::vector<SimEvent> events;      ///< the event log, in time order
+  /// Only when the scenario has `sensing:`.
+  std::optional<SensingSummary> sensing;
   std::string message;
 };
 

@@ -48,10 +48,15 @@ struct SimOptions {
 /// and the COLREGs judge keeps one sample per ship per step.
 inline constexpr double kMaxSimSteps = 1.0e7;
 inline constexpr double kMaxShipSteps = 1.0e7;
+/// With `sensing:`, the sensor reports a run may schedule (ships x time over the AIS interval
+/// and the radar sweep).
+inline constexpr double kMaxSensorReports = 1.0e7;
 
 /// The request a voyage of `scenario` makes of its global planner at t = 0: the scenario's
 /// start, goal and tolerance, with the voyage's time limit as the planning horizon.
 PlanRequest voyagePlanRequest(const Scenario& scenario);
+
+class SensedTraffic;  // sim/sensing.hpp
 
 class Simulation {
  public:
@@ -77,7 +82,8 @@ class Simulation {
   double time() const { return time_; }
   const VesselState& own() const { return own_; }
   const std::vector<ShipState>& ships() const { return ships_now_; }
-  /// The context the local planner decided on in the last step (empty before the first).
+  /// The context the local planner decided on in the last step (empty before the first). With
+  /// `sensing:` its ships are the tracks' predictions, not the truth.
   const LocalContext& lastContext() const { return context_; }
   const LocalDecision& lastDecision() const { return decision_; }
   /// The result as it stands (trajectory, events, collisions so far; unjudged until finish()).
@@ -122,6 +128,8 @@ class Simulation {
   std::string last_local_note_;
   struct Monitors;  // collision latches, the encounter tracker, the judge's samples
   std::unique_ptr<Monitors> monitors_;
+  std::unique_ptr<SensedTraffic> sensed_;  ///< with `sensing:` only
+  double sensing_compute_time_{0};
 };
 
 /// Runs one simulation with the given planners to the end.
