@@ -6,13 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "sim_support.hpp"
 #include "test_support.hpp"
+#include "usvplan/core/error.hpp"
 #include "usvplan/data/scenario_loader.hpp"
+#include "usvplan/global/planner.hpp"
 #include "usvplan/local/ship_tracker.hpp"
 #include "usvplan/report/sim_json.hpp"
 #include "usvplan/sim/sensing.hpp"
@@ -121,10 +125,12 @@ TEST(Sensing, AisScheduleAndLatencyAreExact) {
       EXPECT_GT(got[j].t_received, t - dt - 1e-9);
     }
   }
-  ASSERT_EQ(got.size(), 20u);  // t_valid = phase + 10 k <= 200 - 1.5
+  ASSERT_FALSE(got.empty());
   const double phase = got[0].t_valid;
   EXPECT_GE(phase, 0.0);
   EXPECT_LT(phase, 10.0);
+  // Every report with t_valid = phase + 10 k <= 200 - 1.5, no more, no fewer.
+  ASSERT_EQ(got.size(), static_cast<std::size_t>(std::floor((198.5 - phase) / 10.0)) + 1);
   for (std::size_t k = 0; k < got.size(); ++k) {
     EXPECT_EQ(got[k].t_valid, phase + 10.0 * static_cast<double>(k));
     EXPECT_EQ(got[k].t_received, got[k].t_valid + 1.5);
@@ -135,7 +141,7 @@ TEST(Sensing, AisScheduleAndLatencyAreExact) {
     ASSERT_TRUE(got[k].velocity.has_value());
     EXPECT_EQ(*got[k].velocity, truth.velocity);
   }
-  EXPECT_EQ(m.counts()[0].ais_received, 20);
+  EXPECT_EQ(m.counts()[0].ais_received, static_cast<long>(got.size()));
   EXPECT_EQ(m.counts()[0].ais_lost, 0);
 }
 
@@ -506,4 +512,221 @@ TEST(ShipTracker, LateReportsAreFilteredInTheirPlace) {
   strict.add(radarReport(0, 20.0, {100, 20}));
   EXPECT_EQ(strict.add(aisReport(0, 14.0, {70, 14}, {5, 1})), ReportUse::Discarded);
   EXPECT_EQ(strict.add(aisReport(0, 16.0, {80, 16}, {5, 1})), ReportUse::Reordered);
+}
+
+// --- the sense stage: the planner sees tracks, never the truth ---
+
+namespace {
+
+/// Scene 2 with a dark ship (no AIS) that sails south away from the own ship, out of a 500 m
+/// radar's range after about 20 s, then turns east at t = 45 s unseen; plus the issue's AIS.
+std::string scene2WithDarkShip() {
+  std::string yaml = slurp(kScene2);
+  const std::string ships = "ships:\n";
+  yaml.replace(yaml.find(ships), ships.size(),
+               ships + "  - {name: dark, radius: 5.0, waypoints: [[-300, -450], [-300, -900], [300, -900]], speed: 10, ais: false}\n"
+                       "  - {name: ghost, radius: 5.0, start: [400, -400], velocity: [0, 0], ais: false}\n");
+  return yaml + R"(
+sensing:
+  ais:   {interval: 10, latency: 1.0, position_sigma: 10, velocity_sigma: 0.3, dropout: 0.05}
+  radar: {range: 500, sweep: 2.5, position_sigma: 15}
+  seed: 1
+)";
+}
+
+}  // namespace
+
+TEST(Sensing, PlannerSeesTheTracksNeverTheTruth) {
+  const Scenario sc = fromYaml(scene2WithDarkShip());
+  ASSERT_TRUE(sc.sensing);
+  ASSERT_EQ(sc.ships.size(), 5u);
+  auto global = makeGlobalPlanner("astar", sc.params);
+  auto local = makeLocalPlanner("proposed", sc);
+  SimOptions options;
+  options.seed = 1;
+  Simulation sim(sc, *global, *local, options);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < sc.ships.size(); ++i) index[sc.ships[i].name] = i;
+  long seen = 0, dark_seen = 0;
+  bool ais_before_first_report = false;
+  std::vector<std::pair<double, ObservedShip>> dark;  // the dark ship as the planner saw it
+  while (!sim.done()) {
+    sim.step();
+    const LocalContext& c = sim.lastContext();
+    for (const ObservedShip& o : c.ships) {
+      const ShipState truth = sc.ships[index.at(o.name)].at(c.t);
+      // Noisy sensors: a track never lands exactly on the truth.
+      EXPECT_NE(o.position, truth.position) << o.name << " at t = " << c.t;
+      EXPECT_NE(o.velocity, truth.velocity) << o.name << " at t = " << c.t;
+      EXPECT_NE(o.name, "ghost") << "a ship without AIS, out of radar range, is in the context";
+      if (o.name != "dark" && c.t < 1.0) ais_before_first_report = true;  // latency 1 s: nothing yet
+      if (o.name == "dark") dark.emplace_back(c.t, o), ++dark_seen;
+      ++seen;
+    }
+  }
+  EXPECT_FALSE(ais_before_first_report);
+  EXPECT_GT(seen, 100);
+  // Once out of range the dark ship's track runs on at constant velocity: each step's
+  // prediction is the last one moved by its velocity, whatever the ship really did.
+  ASSERT_GT(dark.size(), 100u) << "the dark ship was not tracked to the drop time";
+  const double t_end = dark.back().first;
+  EXPECT_GT(t_end, 90.0);
+  long coasting = 0;
+  for (std::size_t k = 1; k < dark.size(); ++k) {
+    const auto& [t0, a] = dark[k - 1];
+    const auto& [t1, b] = dark[k];
+    if (t0 < 30.0) continue;  // radar detections may still come in until about 20 s
+    EXPECT_EQ(a.velocity, b.velocity) << "t = " << t1;
+    EXPECT_NEAR(distance(b.position, a.position + a.velocity * (t1 - t0)), 0.0, 1e-6) << "t = " << t1;
+    ++coasting;
+  }
+  EXPECT_GT(coasting, 100);
+  const auto& [t_last, last] = dark.back();
+  const ShipState truth = sc.ships[index.at("dark")].at(t_last);
+  EXPECT_LT(last.velocity.y, -8.0) << "the track learnt the southward course";
+  EXPECT_GT(distance(last.position, truth.position), 200.0) << "the track followed the unseen turn";
+  const SimResult& r = sim.finish();
+  ASSERT_TRUE(r.sensing);
+  const ShipSensingRecord& d = r.sensing->ships[index.at("dark")];
+  EXPECT_EQ(d.reports, 0);
+  EXPECT_GT(d.radar_detections, 3);
+  EXPECT_EQ(d.tracked_cycles, dark_seen);
+  const ShipSensingRecord& g = r.sensing->ships[index.at("ghost")];
+  EXPECT_EQ(g.radar_detections + g.reports + g.tracked_cycles, 0);
+  EXPECT_TRUE(std::isnan(g.position_rmse));
+}
+
+TEST(Sensing, WithoutTheBlockThePlannerSeesTheTruth) {
+  const Scenario sc = loadScenario(kScene2);
+  ASSERT_FALSE(sc.sensing);
+  auto global = makeGlobalPlanner("astar", sc.params);
+  auto local = makeLocalPlanner("proposed", sc);
+  Simulation sim(sc, *global, *local);
+  for (int k = 0; k < 20 && !sim.done(); ++k) {
+    sim.step();
+    const LocalContext& c = sim.lastContext();
+    ASSERT_EQ(c.ships.size(), sc.ships.size());
+    for (std::size_t i = 0; i < sc.ships.size(); ++i) {
+      EXPECT_EQ(c.ships[i].position, sc.ships[i].at(c.t).position);
+      EXPECT_EQ(c.ships[i].velocity, sc.ships[i].at(c.t).velocity);
+    }
+  }
+  EXPECT_FALSE(sim.partial().sensing);
+}
+
+// --- the loader ---
+
+namespace {
+
+InputError refusal(const std::string& yaml) {
+  try {
+    fromYaml(yaml);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "loaded, but should have been refused:\n" << yaml;
+  return InputError("", "", "");
+}
+
+}  // namespace
+
+TEST(Sensing, LoaderReadsTheBlockAndTheShipKeys) {
+  std::string yaml = slurp(kScene2);
+  const std::string ts1 = "{name: TS1, radius: 5.0,";
+  yaml.replace(yaml.find(ts1), ts1.size(), "{name: TS1, radius: 5.0, ais: false, ais_class: B,");
+  const Scenario s = fromYaml(yaml + kIssueSensing);
+  ASSERT_TRUE(s.sensing);
+  EXPECT_EQ(s.sensing->ais.interval, 10.0);
+  EXPECT_EQ(s.sensing->ais.latency, 1.0);
+  EXPECT_EQ(s.sensing->ais.position_sigma, 10.0);
+  EXPECT_EQ(s.sensing->ais.velocity_sigma, 0.3);
+  EXPECT_EQ(s.sensing->ais.dropout, 0.05);
+  ASSERT_TRUE(s.sensing->radar);
+  EXPECT_EQ(s.sensing->radar->range, 3000.0);
+  EXPECT_EQ(s.sensing->radar->sweep, 2.5);
+  EXPECT_EQ(s.sensing->radar->position_sigma, 15.0);
+  EXPECT_EQ(s.sensing->seed, 1u);
+  EXPECT_FALSE(s.ships[0].ais);
+  EXPECT_EQ(s.ships[0].ais_class, AisClass::B);
+  EXPECT_TRUE(s.ships[1].ais);
+  EXPECT_EQ(s.ships[1].ais_class, AisClass::A);
+
+  // Every key optional: `sensing: {}` is AIS at the defaults, interval auto, no radar.
+  const Scenario d = fromYaml(slurp(kScene2) + "sensing: {}\n");
+  ASSERT_TRUE(d.sensing);
+  EXPECT_FALSE(d.sensing->ais.interval);
+  EXPECT_FALSE(d.sensing->radar);
+  EXPECT_EQ(d.sensing->ais.dropout, 0.05);
+  const Scenario a = fromYaml(slurp(kScene2) + "sensing: {ais: {interval: auto}, radar: {}}\n");
+  EXPECT_FALSE(a.sensing->ais.interval);
+  ASSERT_TRUE(a.sensing->radar);
+  EXPECT_EQ(a.sensing->radar->range, 3000.0);
+  EXPECT_FALSE(loadScenario(kScene2).sensing);
+}
+
+TEST(Sensing, LoaderRefusesBadKeysAndRanges) {
+  const std::string base = slurp(kScene2);
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"sensing: {sonar: {}}\n", "sensing"},
+      {"sensing: {ais: {rate: 2}}\n", "sensing.ais"},
+      {"sensing: {ais: {interval: fast}}\n", "sensing.ais.interval"},
+      {"sensing: {ais: {interval: 0}}\n", "sensing.ais.interval"},
+      {"sensing: {ais: {latency: -1}}\n", "sensing.ais.latency"},
+      {"sensing: {ais: {position_sigma: -0.1}}\n", "sensing.ais.position_sigma"},
+      {"sensing: {ais: {velocity_sigma: .nan}}\n", "sensing.ais.velocity_sigma"},
+      {"sensing: {ais: {dropout: 1.5}}\n", "sensing.ais.dropout"},
+      {"sensing: {radar: {range: 0}}\n", "sensing.radar.range"},
+      {"sensing: {radar: {sweep: 0}}\n", "sensing.radar.sweep"},
+      {"sensing: {radar: {beam: 1}}\n", "sensing.radar"},
+      {"sensing: {seed: -1}\n", "sensing.seed"},
+      {"sensing: [1]\n", "sensing"},
+  };
+  for (const auto& [text, key] : cases) {
+    const InputError e = refusal(base + text);
+    EXPECT_EQ(e.key().substr(0, key.size()), key) << text << " -> " << e.what();
+    EXPECT_EQ(e.file(), "test.yaml");
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
+  std::string yaml = base;
+  const std::string ts1 = "{name: TS1, radius: 5.0,";
+  const auto at = yaml.find(ts1);
+  EXPECT_EQ(refusal(std::string(yaml).replace(at, ts1.size(), ts1 + " ais: yes,")).key(), "ships[0].ais");
+  EXPECT_EQ(refusal(std::string(yaml).replace(at, ts1.size(), ts1 + " ais_class: C,")).key(), "ships[0].ais_class");
+}
+
+// --- end to end ---
+
+TEST(Sensing, Scene2UnderTheIssuesSensingReachesTheGoalWithoutCollision) {
+  const Scenario sc = fromYaml(slurp(kScene2) + kIssueSensing);
+  test_support::NamedRun run;
+  run.scenario = &sc;
+  run.options.seed = 1;
+  const SimResult r = test_support::simulate(run);
+  EXPECT_TRUE(r.reached_goal) << r.message;
+  EXPECT_EQ(r.collisions, 0);
+  ASSERT_TRUE(r.sensing);
+  const nlohmann::json j = simResultToJson(r, &sc, SimJsonOptions{false});
+  ASSERT_TRUE(j.contains("sensing"));
+  const auto& s = j["sensing"];
+  EXPECT_EQ(s["settings"]["ais"]["interval"], 10.0);
+  EXPECT_EQ(s["settings"]["radar"]["range"], 3000.0);
+  EXPECT_EQ(s["settings"]["seed"], 1);
+  EXPECT_FALSE(s.contains("compute_time"));
+  ASSERT_EQ(s["ships"].size(), 3u);
+  for (const auto& ship : s["ships"]) {
+    EXPECT_GT(ship["reports"].get<long>(), 5) << ship.dump();
+    EXPECT_GT(ship["radar_detections"].get<long>(), 20) << ship.dump();
+    EXPECT_GT(ship["tracked_cycles"].get<long>(), 100) << ship.dump();
+    const double rmse = ship["position_rmse"].get<double>();
+    // Filtered AIS and radar: well below one report's 14 m rms error, never zero.
+    EXPECT_GT(rmse, 0.5) << ship.dump();
+    EXPECT_LT(rmse, 14.0) << ship.dump();
+    EXPECT_GE(ship["max_position_error"].get<double>(), rmse);
+    // A track begun by radar is at rest until the first AIS report (up to 11 s): that start
+    // dominates; a tracker that never learnt the velocity would be at the ships' 5 m/s.
+    EXPECT_LT(ship["velocity_rmse"].get<double>(), 2.5) << ship.dump();
+  }
+  // Without the block, no sensing object.
+  const Scenario plain = loadScenario(kScene2);
+  EXPECT_FALSE(simResultToJson(SimResult{}, &plain, SimJsonOptions{false}).contains("sensing"));
 }
