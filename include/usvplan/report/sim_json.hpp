@@ -14,7 +14,8 @@ namespace usvplan {
 
 struct SimJsonOptions {
   /// Write the CPU-time fields (compute_time, global_compute_time, local_compute_time, the
-  /// first plan's compute_time and, with sensing, sensing.compute_time). Off, two runs with the same seed give identical text.
+  /// first plan's compute_time and, with sensing, sensing.compute_time). Off, two runs with the
+  /// same seed give identical text.
   bool timings{true};
 };
 
