@@ -214,3 +214,37 @@ def test_parameters_are_listed_with_their_owner_and_settable_by_name(scenes):
     assert t.params["current_gain"] == 0.6 and s.params["current_gain"] == 1.2
     with pytest.raises(ValueError, match="rrt_iterations"):
         s.with_params({"rrt_iterations": 2.5})
+
+
+def test_with_sensing_a_python_planner_sees_tracks_and_the_dict_reports_them(scenes, tmp_path):
+    # docs/simulation.md, "Sensing": the planner is given the tracks, never the truth.
+    text = (scenes / "scene2-ships.yaml").read_text() + (
+        "sensing:\n"
+        "  ais:   {interval: 10, latency: 1.0, position_sigma: 10, velocity_sigma: 0.3, dropout: 0.05}\n"
+        "  radar: {range: 3000, sweep: 2.5, position_sigma: 15}\n"
+        "  seed: 1\n")
+    path = tmp_path / "scene2-sensing.yaml"
+    path.write_text(text)
+    s = usvplan.load_scenario(str(path))
+    seen = []
+
+    def hold_course(obs):
+        seen.append(obs)
+        return obs["vessel"]["speed"], 0.0
+
+    r = usvplan.simulate(s, global_planner="astar", local=hold_course, seed=1)
+    assert seen[0]["ships"] == []  # nothing measured yet at t = 0
+    later = seen[100]
+    assert len(later["ships"]) == 3
+    plain = []
+    usvplan.simulate(usvplan.load_scenario(str(scenes / "scene2-ships.yaml")), global_planner="astar",
+                     local=lambda obs: plain.append(obs) or (obs["vessel"]["speed"], 0.0), seed=1)
+    truth = {d["name"]: (d["x"], d["y"]) for d in plain[100]["ships"]}
+    for d in later["ships"]:
+        assert (d["x"], d["y"]) != truth[d["name"]]
+        assert abs(d["x"] - truth[d["name"]][0]) < 60 and abs(d["y"] - truth[d["name"]][1]) < 60
+    sensing = r.to_dict()["sensing"]
+    assert [e["ship"] for e in sensing["ships"]] == ["TS1", "TS2", "TS3"]
+    assert all(e["position_rmse"] > 0 for e in sensing["ships"])
+    assert "sensing" not in usvplan.simulate(usvplan.load_scenario(str(scenes / "scene2-ships.yaml")),
+                                             global_planner="astar", local="none", seed=1).to_dict()
