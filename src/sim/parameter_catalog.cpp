@@ -11,6 +11,7 @@
 #include "usvplan/local/critics.hpp"
 #include "usvplan/local/planner.hpp"
 #include "usvplan/mission/mission_params.hpp"
+#include "usvplan/local/tracker_params.hpp"
 #include "usvplan/sim/judge_params.hpp"
 #include "usvplan/sim/sim_params.hpp"
 
@@ -36,6 +37,7 @@ std::vector<const ParamGroup*> parameterGroups() {
     for (const ParamGroup* g : e.params) addOnce(groups, g);
   addOnce(groups, &MissionParams::group());
   addOnce(groups, &SimParams::group());
+  addOnce(groups, &TrackerParams::group());  // the simulator's sense stage, with `sensing:`
   addOnce(groups, &JudgeParams::group());
   return groups;
 }

@@ -11,6 +11,8 @@
 
 #include "usvplan/core/vec2.hpp"
 #include "usvplan/global/planner.hpp"
+#include "usvplan/local/tracker_params.hpp"
+#include "usvplan/scenario/sensing.hpp"
 
 namespace usvplan {
 
@@ -62,6 +64,33 @@ struct MissionRun {
   double order_estimate{0}, order_lower_bound{0};  ///< s, from the order's matrix (NaN for a given order)
 };
 
+/// One ship as the sensors saw it and the tracker followed it (docs/simulation.md, "Sensing").
+/// The errors compare the track the local planner was given with the truth, over the control
+/// cycles in which the ship had a track (NaN when it never had one).
+struct ShipSensingRecord {
+  std::string ship;
+  bool ais{true};               ///< transmits AIS
+  long reports{0};              ///< AIS reports received
+  long lost{0};                 ///< AIS reports lost (dropout)
+  long radar_detections{0};
+  long late_reports{0};         ///< reports older than the track's newest, filtered in their place
+  long discarded_reports{0};    ///< reports too late for track_reorder_window
+  long tracked_cycles{0};       ///< control cycles with a track
+  long track_drops{0};          ///< tracks dropped for silence
+  double position_rmse{0};      ///< m, root mean square of |track - truth| over tracked cycles
+  double velocity_rmse{0};      ///< m/s, likewise
+  double max_position_error{0}; ///< m
+};
+
+/// What `sensing:` did over a run.
+struct SensingSummary {
+  SensingSpec spec;
+  TrackerParams tracker;
+  long cycles{0};  ///< control cycles sensed
+  std::vector<ShipSensingRecord> ships;
+  double compute_time{0};  ///< CPU s of the sensors and the tracker together
+};
+
 struct SimResult {
   std::string global_planner, local_planner;
   std::uint64_t seed{0};
@@ -88,6 +117,8 @@ struct SimResult {
   /// With a mission: its order and legs as sailed. sailing_time is then the whole voyage's,
   /// dwells excluded.
   std::optional<MissionRun> mission;
+  /// Only when the scenario has `sensing:`.
+  std::optional<SensingSummary> sensing;
   std::string message;
 };
 
