@@ -35,16 +35,9 @@ Figures runOnce(const Scenario& scene, std::uint64_t seed) {
   options.seed = seed;
   const Stopwatch sw;
   const SimResult r = simulate(scene, "coc-rrtstar", "proposed", options);
-  Figures f;
-  f.cpu = sw.cpu();
-  f.sim_time = r.trajectory.empty() ? 0.0 : r.trajectory.back().t;
-  f.global = r.global_compute_time;
-  f.local = r.local_compute_time;
-  f.sailing = r.sailing_time;
-  f.replans = r.replans;
-  f.collisions = r.collisions;
-  f.reached = r.reached_goal;
-  return f;
+  return {.sim_time = r.trajectory.empty() ? 0.0 : r.trajectory.back().t, .cpu = sw.cpu(), .global = r.global_compute_time,
+          .local = r.local_compute_time, .sailing = r.sailing_time, .replans = r.replans, .collisions = r.collisions,
+          .reached = r.reached_goal};
 }
 
 double median(std::vector<double> v) {

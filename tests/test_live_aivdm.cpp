@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gpsd_fixture.hpp"
+#include "live_samples.hpp"
 #include "test_support.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/live/aivdm.hpp"
@@ -57,18 +58,9 @@ TEST(LiveAivdm, ArmourAndSixBitText) {
 // -123.395383333, lat 48.38163333333, COG 224, heading 215, time stamp 33, RAIM false, sync
 // state 0, slot time-out 2, slot offset 1249.
 TEST(LiveAivdm, ReproducesThePublishedType1Sentence) {
-  AisPositionA m;
-  m.mmsi = 371798000;
-  m.nav_status = 0;
-  m.rot = -kInf;
-  m.sog = 12.3;
-  m.accuracy = true;
-  m.lon = -123.395383333;
-  m.lat = 48.38163333333;
-  m.cog = 224.0;
-  m.heading = 215.0;
-  m.second = 33;
-  m.radio = (0u << 17) | (2u << 14) | 1249u;  // SOTDMA: sync state, slot time-out, slot offset
+  const AisPositionA m{.mmsi = 371798000, .nav_status = 0, .rot = -kInf, .sog = 12.3, .accuracy = true,
+                       .lat = 48.38163333333, .lon = -123.395383333, .cog = 224.0, .heading = 215.0, .second = 33,
+                       .radio = (0u << 17) | (2u << 14) | 1249u};  // SOTDMA: sync state, slot time-out, slot offset
   EXPECT_EQ(joined(encodeAivdm(m)), "!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4A\r\n");
 }
 
@@ -76,26 +68,11 @@ TEST(LiveAivdm, ReproducesThePublishedType1Sentence) {
 // DIADEM, its text fields padded with spaces as the transponder sent them. The dump says ETA
 // hour 16; the payload carries 14 (gpsdecode and this encoder agree), so 14 it is.
 TEST(LiveAivdm, ReproducesThePublishedType5Sentences) {
-  AisStaticVoyage m;
-  m.mmsi = 351759000;
-  m.imo = 9134270;
-  m.callsign = "3FOF8  ";
-  m.name = "EVER DIADEM         ";
-  m.ship_type = 70;
-  m.to_bow = 225;
-  m.to_stern = 70;
-  m.to_port = 1;
-  m.to_starboard = 31;
-  m.epfd = 1;
-  m.eta_month = 5;
-  m.eta_day = 15;
-  m.eta_hour = 14;
-  m.eta_minute = 0;
-  m.draught = 12.2;
-  m.destination = "NEW YORK            ";
-  AivdmOptions o;
-  o.sequence_id = 1;
-  const auto lines = encodeAivdm(m, o);
+  const AisStaticVoyage m{.mmsi = 351759000, .imo = 9134270, .callsign = "3FOF8  ", .name = "EVER DIADEM         ",
+                          .ship_type = 70, .to_bow = 225, .to_stern = 70, .to_port = 1, .to_starboard = 31, .epfd = 1,
+                          .eta_month = 5, .eta_day = 15, .eta_hour = 14, .eta_minute = 0, .draught = 12.2,
+                          .destination = "NEW YORK            "};
+  const auto lines = encodeAivdm(m, {.sequence_id = 1});
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0], "!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C\r\n");
   EXPECT_EQ(lines[1], "!AIVDM,2,2,1,A,88888888880,2*25\r\n");
@@ -107,20 +84,9 @@ TEST(LiveAivdm, ReproducesThePublishedType5Sentences) {
 // -74.07213166666666666666666667, lat 40.68454, COG 79.6, heading 511, time stamp 49, RAIM
 // true, comm-state selector 1, comm state 393222 (flags as gpsdecode gives them).
 TEST(LiveAivdm, ReproducesThePublishedType18Sentence) {
-  AisPositionB m;
-  m.mmsi = 338087471;
-  m.sog = 0.1;
-  m.lon = -44443279 / 600000.0;
-  m.lat = 40.68454;
-  m.cog = 79.6;
-  m.second = 49;
-  m.cs_unit = true;
-  m.display = false;
-  m.dsc = true;
-  m.band = true;
-  m.msg22 = true;
-  m.raim = true;
-  m.radio = (1u << 19) | 393222u;
+  const AisPositionB m{.mmsi = 338087471, .sog = 0.1, .lat = 40.68454, .lon = -44443279 / 600000.0, .cog = 79.6,
+                       .second = 49, .cs_unit = true, .display = false, .dsc = true, .band = true, .msg22 = true,
+                       .raim = true, .radio = (1u << 19) | 393222u};
   EXPECT_EQ(joined(encodeAivdm(m)), "!AIVDM,1,1,,A,B52K>;h00Fc>jpUlNV@ikwpUoP06,0*4C\r\n");
 }
 
@@ -128,18 +94,8 @@ TEST(LiveAivdm, ReproducesThePublishedType18Sentence) {
 // decoder": PROGUY, ship type 60, vendor ID 1D00014 (manufacturer "1D0", unit model 12,
 // serial 199796 in M.1371-5's split of the same 42 bits), call sign TC6163, dimensions 0/15/0/5.
 TEST(LiveAivdm, ReproducesThePublishedType24Sentences) {
-  AisStaticB m;
-  m.mmsi = 271041815;
-  m.name = "PROGUY";
-  m.ship_type = 60;
-  m.vendor_id = "1D0";
-  m.model = 12;
-  m.serial = 199796;
-  m.callsign = "TC6163";
-  m.to_bow = 0;
-  m.to_stern = 15;
-  m.to_port = 0;
-  m.to_starboard = 5;
+  const AisStaticB m{.mmsi = 271041815, .name = "PROGUY", .ship_type = 60, .vendor_id = "1D0", .model = 12,
+                     .serial = 199796, .callsign = "TC6163", .to_bow = 0, .to_stern = 15, .to_port = 0, .to_starboard = 5};
   const auto lines = encodeAivdm(m);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0], "!AIVDM,1,1,,A,H42O55i18tMET00000000000000,2*6D\r\n");
@@ -216,20 +172,7 @@ constexpr const char* kNoGpsdecode =
 
 TEST(LiveAivdm, GpsdecodeReadsBackEveryFieldOfEveryType) {
   if (!haveGpsdecode()) GTEST_SKIP() << kNoGpsdecode;
-  AisPositionA a1;
-  a1.mmsi = 257000001;
-  a1.nav_status = 0;
-  a1.rot = 12.5;
-  a1.sog = 14.7;
-  a1.accuracy = true;
-  a1.lat = 55.2345678;
-  a1.lon = 10.8765432;
-  a1.cog = 123.4;
-  a1.heading = 125;
-  a1.second = 17;
-  a1.maneuver = 1;
-  a1.raim = true;
-  a1.radio = 81234;
+  const AisPositionA a1 = live_test::nordicStarPosition();
   AisPositionA a2 = a1;  // type 2, south-west, turning to port
   a2.type = 2;
   a2.mmsi = 257000002;
@@ -237,47 +180,12 @@ TEST(LiveAivdm, GpsdecodeReadsBackEveryFieldOfEveryType) {
   a2.lon = -151.2153;
   a2.rot = -3.0;
   a2.nav_status = 8;
-  AisPositionA a3;  // type 3, everything not available
-  a3.type = 3;
-  a3.mmsi = 257000003;
-  AisStaticVoyage s5;
-  s5.mmsi = 257000001;
-  s5.imo = 9876543;
-  s5.callsign = "LAXY7";
-  s5.name = "nordic star";  // lower case is raised
-  s5.ship_type = 70;
-  s5.to_bow = 120;
-  s5.to_stern = 30;
-  s5.to_port = 10;
-  s5.to_starboard = 12;
-  s5.eta_month = 6;
-  s5.eta_day = 21;
-  s5.eta_hour = 8;
-  s5.eta_minute = 30;
-  s5.draught = 7.4;
-  s5.destination = "AARHUS";
-  AisPositionB b18;
-  b18.mmsi = 257000004;
-  b18.sog = 6.2;
-  b18.lat = 55.1;
-  b18.lon = 10.9;
-  b18.cog = 270.0;
-  b18.heading = 268;
-  b18.second = 5;
-  AisStaticB b24;
-  b24.mmsi = 257000004;
-  b24.name = "SMALL ONE";
-  b24.ship_type = 37;
-  b24.vendor_id = "USV";
-  b24.callsign = "OZ1234";
-  b24.to_bow = 8;
-  b24.to_stern = 4;
-  b24.to_port = 2;
-  b24.to_starboard = 2;
-  AivdmOptions seq;
-  seq.sequence_id = 3;
+  const AisPositionA a3{.type = 3, .mmsi = 257000003};  // everything not available
+  const AisStaticVoyage s5 = live_test::nordicStarVoyage();
+  const AisPositionB b18 = live_test::smallOnePosition();
+  const AisStaticB b24 = live_test::smallOneStatic();
   const std::string input = joined(encodeAivdm(a1)) + joined(encodeAivdm(a2)) + joined(encodeAivdm(a3)) +
-                            joined(encodeAivdm(s5, seq)) + joined(encodeAivdm(b18)) + joined(encodeAivdm(b24));
+                            joined(encodeAivdm(s5, {.sequence_id = 3})) + joined(encodeAivdm(b18)) + joined(encodeAivdm(b24));
 
   const Decoded raw = gpsdecode(input, "-u");
   ASSERT_TRUE(raw.error.empty()) << raw.error;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "gpsd_fixture.hpp"
+#include "live_samples.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/live/aivdm.hpp"
 #include "usvplan/live/gpsd_client.hpp"
@@ -51,25 +52,7 @@ std::optional<T> reportAs(const GpsdReport& r) {
 // ---------------------------------------------------------------------------------------------
 // Decoder
 
-// The `| \`name\` | number |` rows of the docs/live.md table under the header row `header`.
-std::map<std::string, double> docTable(const std::string& header) {
-  std::ifstream in(std::filesystem::path(USVPLAN_SOURCE_DIR) / "docs/live.md");
-  std::map<std::string, double> rows;
-  std::string line;
-  bool inside = false;
-  const std::regex row(R"(^\| `(\w+)` \| ([-+0-9.eE]+) \|)");
-  while (std::getline(in, line)) {
-    if (line.rfind(header, 0) == 0) {
-      inside = true;
-      continue;
-    }
-    if (!inside) continue;
-    if (line.empty() || line.front() != '|') break;
-    std::smatch m;
-    if (std::regex_search(line, m, row)) rows[m[1]] = std::stod(m[2]);
-  }
-  return rows;
-}
+using live_test::docTable;
 
 constexpr UtcSeconds kT = 1704110401.0;
 
@@ -337,14 +320,8 @@ void sendOwnShip(usvplan::live_test::GpsdProcess& gpsd, const OwnShipNmea& s) {
 }
 
 OwnShipNmea ownShipNow(double north_m = 0.0) {
-  OwnShipNmea s;
-  s.utc = std::round(nowUtc() * 100.0) / 100.0;
-  s.lat = 55.2 + north_m / 111195.0;
-  s.lon = 10.85;
-  s.sog_knots = 5.0;
-  s.cog_deg = 12.5;
-  s.heading_deg = 14.0;
-  return s;
+  return {.utc = std::round(nowUtc() * 100.0) / 100.0, .lat = 55.2 + north_m / 111195.0, .lon = 10.85,
+          .sog_knots = 5.0, .cog_deg = 12.5, .heading_deg = 14.0};
 }
 
 // Polls until `done` says so or `timeout` passes; returns every report.
@@ -396,40 +373,10 @@ TEST(LiveGpsd, OwnFixAndAisTargetsComeBackThroughARealGpsd) {
   auto reports = pollUntil(client, [&](const auto&) { return client.connected(); }, 5s);
   ASSERT_TRUE(client.connected()) << describe(reports) << gpsd.log();
 
-  AisPositionA a1;
-  a1.mmsi = 257000001;
-  a1.nav_status = 0;
-  a1.sog = 14.7;
-  a1.lat = 55.21;
-  a1.lon = 10.86;
-  a1.cog = 123.4;
-  a1.heading = 125;
-  a1.second = 17;
-  AisStaticVoyage s5;
-  s5.mmsi = 257000001;
-  s5.name = "NORDIC STAR";
-  s5.callsign = "LAXY7";
-  s5.to_bow = 120;
-  s5.to_stern = 30;
-  s5.to_port = 10;
-  s5.to_starboard = 12;
-  s5.ship_type = 70;
-  AisPositionB b18;
-  b18.mmsi = 257000004;
-  b18.sog = 6.2;
-  b18.lat = 55.19;
-  b18.lon = 10.84;
-  b18.cog = 270.0;
-  b18.heading = 268;
-  AisStaticB b24;
-  b24.mmsi = 257000004;
-  b24.name = "SMALL ONE";
-  b24.callsign = "OZ1234";
-  b24.ship_type = 37;
-  b24.to_bow = 8;
-  b24.to_stern = 4;
-  b24.to_port = 2;
-  b24.to_starboard = 2;
+  const AisPositionA a1 = live_test::nordicStarPosition();
+  const AisStaticVoyage s5 = live_test::nordicStarVoyage();
+  const AisPositionB b18 = live_test::smallOnePosition();
+  const AisStaticB b24 = live_test::smallOneStatic();
 
   OwnShipNmea sent;
   int burst = 0;
@@ -437,9 +384,7 @@ TEST(LiveGpsd, OwnFixAndAisTargetsComeBackThroughARealGpsd) {
     sent = ownShipNow(10.0 * burst++);
     sendOwnShip(gpsd, sent);
     for (const auto& line : encodeAivdm(a1)) gpsd.send(line);
-    AivdmOptions seq;
-    seq.sequence_id = static_cast<unsigned>(burst % 10);
-    for (const auto& line : encodeAivdm(s5, seq)) gpsd.send(line);
+    for (const auto& line : encodeAivdm(s5, {.sequence_id = static_cast<unsigned>(burst % 10)})) gpsd.send(line);
     for (const auto& line : encodeAivdm(b18)) gpsd.send(line);
     for (const auto& line : encodeAivdm(b24)) gpsd.send(line);
   };
@@ -470,8 +415,8 @@ TEST(LiveGpsd, OwnFixAndAisTargetsComeBackThroughARealGpsd) {
 
   const AisReport* r1 = seen(reports, 1);
   EXPECT_EQ(r1->mmsi, 257000001u);
-  EXPECT_EQ(r1->position->lat, std::lround(55.21 * 600000) / 600000.0);
-  EXPECT_EQ(r1->position->lon, std::lround(10.86 * 600000) / 600000.0);
+  EXPECT_EQ(r1->position->lat, std::lround(*a1.lat * 600000) / 600000.0);
+  EXPECT_EQ(r1->position->lon, std::lround(*a1.lon * 600000) / 600000.0);
   EXPECT_NEAR(*r1->sog, knotsToMps(14.7), 1e-12);
   EXPECT_NEAR(*r1->cog, 123.4, 1e-12);
   EXPECT_EQ(r1->heading, 125.0);

@@ -137,14 +137,7 @@ TEST(LiveNmea, ChecksumMatchesPublishedSentences) {
 // Own-ship encoders
 
 OwnShipNmea ownShip() {
-  OwnShipNmea s;
-  s.utc = kNoon;
-  s.lat = 59.9;
-  s.lon = 10.6;
-  s.sog_knots = 5.0;
-  s.cog_deg = 45.0;
-  s.heading_deg = 47.5;
-  return s;
+  return {.utc = kNoon, .lat = 59.9, .lon = 10.6, .sog_knots = 5.0, .cog_deg = 45.0, .heading_deg = 47.5};
 }
 
 TEST(LiveNmea, GgaCarriesTimePositionAndQuality) {

@@ -10,6 +10,7 @@
 #include <regex>
 #include <string>
 
+#include "live_samples.hpp"
 #include "usvplan/live/plausibility.hpp"
 #include "usvplan/live/units.hpp"
 
@@ -34,25 +35,7 @@ OwnFix fixAt(double north, double dt, std::optional<double> sog = 5.0) {
   return f;
 }
 
-// The `| \`name\` | number |` rows of the docs/live.md table under the header row `header`.
-std::map<std::string, double> docTable(const std::string& header) {
-  std::ifstream in(std::filesystem::path(USVPLAN_SOURCE_DIR) / "docs/live.md");
-  std::map<std::string, double> rows;
-  std::string line;
-  bool inside = false;
-  const std::regex row(R"(^\| `(\w+)` \| ([-+0-9.eE]+) \|)");
-  while (std::getline(in, line)) {
-    if (line.rfind(header, 0) == 0) {
-      inside = true;
-      continue;
-    }
-    if (!inside) continue;
-    if (line.empty() || line.front() != '|') break;
-    std::smatch m;
-    if (std::regex_search(line, m, row)) rows[m[1]] = std::stod(m[2]);
-  }
-  return rows;
-}
+using live_test::docTable;
 
 PlausibilityLimits limits() {
   PlausibilityLimits l;

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "usvplan/core/civil_date.hpp"
 #include "usvplan/core/error.hpp"
 
 namespace usvplan {
@@ -127,33 +128,6 @@ LatLon toLatLon(const GeoOrigin& origin, Vec2 p) { return LocalProjection(origin
 
 namespace {
 
-// Days from 1970-01-01 to y-m-d in the proleptic Gregorian calendar (H. Hinnant's algorithm).
-long long daysFromCivil(long long y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const long long era = (y >= 0 ? y : y - 399) / 400;
-  const unsigned yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<long long>(doe) - 719468;
-}
-
-struct Civil {
-  long long y;
-  unsigned m, d;
-};
-Civil civilFromDays(long long z) {
-  z += 719468;
-  const long long era = (z >= 0 ? z : z - 146096) / 146097;
-  const unsigned doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const long long y = static_cast<long long>(yoe) + era * 400;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-  const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-  return {y + (m <= 2), m, d};
-}
-
 bool leap(long long y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
 unsigned daysInMonth(long long y, unsigned m) {
   static constexpr unsigned kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -249,8 +223,8 @@ std::string formatUtcTime(UtcSeconds t) {
     rem += 86400;
     --days;
   }
-  const Civil c = civilFromDays(days);
-  std::string out = fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}", c.y, c.m, c.d, rem / 3600, rem / 60 % 60,
+  const CivilDate c = civilFromDays(days);
+  std::string out = fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}", c.year, c.month, c.day, rem / 3600, rem / 60 % 60,
                                 rem % 60);
   if (ms > 0 && ms < 1000) out += fmt::format(".{:03d}", ms);
   return out + "Z";

@@ -7,6 +7,9 @@
 //                   (eq. 6), then polished continuously in sailing time.
 #include <fmt/format.h>
 
+#include <string>
+#include <utility>
+
 #include "bspline.hpp"
 #include "factories.hpp"
 #include "grid.hpp"
@@ -15,6 +18,20 @@
 
 namespace usvplan::detail {
 namespace {
+
+/// Searches `lattice` with `spec` on the request's budget and clock and records the search's
+/// figures in `result`; when it found no path, `result` says why (a failed grid result).
+SearchOutcome searchLattice(PlanResult& result, const PlanRequest& req, Lattice& lattice, SearchSpec spec,
+                            const Stopwatch& clock) {
+  spec.budget = req.budget;
+  spec.clock = &clock;
+  SearchOutcome o = latticeSearch(req, lattice, spec);
+  result.iterations = o.expansions;
+  result.tree_size = o.generated;
+  result.tree = std::move(o.tree);
+  if (!o.found()) failGridResult(result, stopMessage(o, req, lattice));
+  return o;
+}
 
 /// Runs the paper's distance A* and leaves the raw path (collinear vertices dropped) in `path`.
 /// Returns false when `result` is final (infeasible or trivial).
@@ -26,50 +43,54 @@ bool distanceAStar(PlanResult& result, const PlanRequest& req, const GridParams&
   SearchSpec spec;
   spec.moves = latticeMoves(8, h);
   spec.cost = LegCost::Distance;
-  spec.budget = req.budget;
-  spec.clock = &clock;
-  SearchOutcome o = latticeSearch(req, lattice, spec);
-  result.iterations = o.expansions;
-  result.tree_size = o.generated;
-  result.tree = std::move(o.tree);
-  if (!o.found()) {
-    failGridResult(result, stopMessage(o, req, lattice));
-    return false;
-  }
+  const SearchOutcome o = searchLattice(result, req, lattice, std::move(spec), clock);
+  if (!o.found()) return false;
   path = dropCollinear(o.path);
   result.extra.emplace_back("lattice_cells", lattice.cells());
   return true;
 }
 
-class AStarPlanner final : public GlobalPlanner {
+/// What the three planners share: a name, the grid parameters and the lattice's traits.
+class GridPlanner : public GlobalPlanner {
  public:
-  explicit AStarPlanner(const GridParams& p) : params_(p) {}
-  std::string name() const override { return "astar"; }
-  GlobalPlannerTraits traits() const override { return kLatticeTraits; }
+  GridPlanner(std::string name, const GridParams& p) : params_(p), name_(std::move(name)) {}
+  std::string name() const final { return name_; }
+  GlobalPlannerTraits traits() const final { return kLatticeTraits; }
+
+ protected:
+  /// The result to fill in, already carrying the planner's name.
+  PlanResult namedResult() const {
+    PlanResult r;
+    r.planner = name_;
+    return r;
+  }
+
+  GridParams params_;
+
+ private:
+  std::string name_;
+};
+
+class AStarPlanner final : public GridPlanner {
+ public:
+  explicit AStarPlanner(const GridParams& p) : GridPlanner("astar", p) {}
 
  protected:
   PlanResult solve(const PlanRequest& req, Rng&, const Stopwatch& clock) override {
-    PlanResult r;
-    r.planner = name();
+    PlanResult r = namedResult();
     std::vector<Vec2> path;
     if (distanceAStar(r, req, params_, clock, path)) finishGridResult(r, req, std::move(path));
     return r;
   }
-
- private:
-  GridParams params_;
 };
 
-class AStarBSplinePlanner final : public GlobalPlanner {
+class AStarBSplinePlanner final : public GridPlanner {
  public:
-  explicit AStarBSplinePlanner(const GridParams& p) : params_(p) {}
-  std::string name() const override { return "astar-bspline"; }
-  GlobalPlannerTraits traits() const override { return kLatticeTraits; }
+  explicit AStarBSplinePlanner(const GridParams& p) : GridPlanner("astar-bspline", p) {}
 
  protected:
   PlanResult solve(const PlanRequest& req, Rng&, const Stopwatch& clock) override {
-    PlanResult r;
-    r.planner = name();
+    PlanResult r = namedResult();
     std::vector<Vec2> grid_path;
     if (!distanceAStar(r, req, params_, clock, grid_path)) return r;
     const SmoothedRoute smooth = smoothWithBSpline(grid_path, req.scenario->inflated_islands, kSampleSpacing);
@@ -84,21 +105,17 @@ class AStarBSplinePlanner final : public GlobalPlanner {
 
  private:
   static constexpr double kSampleSpacing = 2.0;  ///< m between curve samples
-  GridParams params_;
 };
 
-class AStarTimePlanner final : public GlobalPlanner {
+class AStarTimePlanner final : public GridPlanner {
  public:
-  explicit AStarTimePlanner(const GridParams& p) : params_(p) {
+  explicit AStarTimePlanner(const GridParams& p) : GridPlanner("astar-time", p) {
     checkDirections(p.time_directions, "planner.time_directions");
   }
-  std::string name() const override { return "astar-time"; }
-  GlobalPlannerTraits traits() const override { return kLatticeTraits; }
 
  protected:
   PlanResult solve(const PlanRequest& req, Rng&, const Stopwatch& clock) override {
-    PlanResult r;
-    r.planner = name();
+    PlanResult r = namedResult();
     if (settledWithoutSearch(r, req)) return r;
     const Scenario& s = *req.scenario;
     const double h = params_.grid_resolution;
@@ -111,16 +128,8 @@ class AStarTimePlanner final : public GlobalPlanner {
     spec.moves = latticeMoves(params_.time_directions, h, std::max(s.current->integrationStep(), h));
     spec.cost = LegCost::Time;
     spec.heuristic_speed = bound.heuristic_speed;
-    spec.budget = req.budget;
-    spec.clock = &clock;
-    SearchOutcome o = latticeSearch(req, lattice, spec);
-    r.iterations = o.expansions;
-    r.tree_size = o.generated;
-    r.tree = std::move(o.tree);
-    if (!o.found()) {
-      failGridResult(r, stopMessage(o, req, lattice));
-      return r;
-    }
+    const SearchOutcome o = searchLattice(r, req, lattice, std::move(spec), clock);
+    if (!o.found()) return r;
     // Polish: vertex spacing 40 m then 20 m, first step h / 2 (a lattice route is within about
     // half a cell of its continuous optimum where it is straight).
     PolishOptions opt;
@@ -139,9 +148,6 @@ class AStarTimePlanner final : public GlobalPlanner {
     finishGridResult(r, req, std::move(route));
     return r;
   }
-
- private:
-  GridParams params_;
 };
 
 }  // namespace

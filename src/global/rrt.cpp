@@ -19,24 +19,22 @@ SamplingParts uniformDistanceParts(const PlanRequest& r, const SamplingParams& p
   return parts;
 }
 
-}  // namespace
-
-std::unique_ptr<GlobalPlanner> makeRrt(const ParamValues& values) {
+/// rrt and rrtstar: uniform goal-biased samples, distance cost; `optimise` rewires (RRT*).
+std::unique_ptr<GlobalPlanner> makeDistancePlanner(const char* name, bool optimise, const ParamValues& values) {
   const SamplingParams p = SamplingParams::from(values);
   SamplingPlannerSpec spec;
-  spec.name = "rrt";
-  spec.optimise = false;
+  spec.name = name;
+  spec.optimise = optimise;
   spec.make_parts = [p](const PlanRequest& r) { return uniformDistanceParts(r, p); };
   return std::make_unique<SamplingPlanner>(std::move(spec), p);
 }
 
+}  // namespace
+
+std::unique_ptr<GlobalPlanner> makeRrt(const ParamValues& values) { return makeDistancePlanner("rrt", false, values); }
+
 std::unique_ptr<GlobalPlanner> makeRrtStar(const ParamValues& values) {
-  const SamplingParams p = SamplingParams::from(values);
-  SamplingPlannerSpec spec;
-  spec.name = "rrtstar";
-  spec.optimise = true;
-  spec.make_parts = [p](const PlanRequest& r) { return uniformDistanceParts(r, p); };
-  return std::make_unique<SamplingPlanner>(std::move(spec), p);
+  return makeDistancePlanner("rrtstar", true, values);
 }
 
 std::unique_ptr<GlobalPlanner> makeCocRrtStar(const ParamValues& values) {

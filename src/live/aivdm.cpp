@@ -62,6 +62,18 @@ void dimensions(BitWriter& w, unsigned bow, unsigned stern, unsigned port, unsig
   w.put(std::min(starboard, 63U), 6);
 }
 
+/// SOG to time stamp: the same 93 bits in a class A (1-3) and a class B (18) position report.
+template <class PositionReport>
+void motion(BitWriter& w, const PositionReport& m) {
+  w.put(ais::mpsToSpeed(m.sog ? std::optional<double>(knotsToMps(*m.sog)) : std::nullopt), 10);
+  w.put(m.accuracy ? 1 : 0, 1);
+  w.putSigned(ais::degreesToLongitude(m.lon), 28);
+  w.putSigned(ais::degreesToLatitude(m.lat), 27);
+  w.put(ais::degreesToCourse(m.cog), 12);
+  w.put(ais::degreesToHeading(m.heading), 9);
+  w.put(std::min(m.second, 63U), 6);
+}
+
 }  // namespace
 
 unsigned sixBitCode(char c) {
@@ -89,13 +101,7 @@ AisPayload aisPayload(const AisPositionA& m) {
   header(w, m.type, m.repeat, m.mmsi);
   w.put(m.nav_status, 4);
   w.putSigned(ais::degreesPerMinuteToTurn(m.rot), 8);
-  w.put(ais::mpsToSpeed(m.sog ? std::optional<double>(knotsToMps(*m.sog)) : std::nullopt), 10);
-  w.put(m.accuracy ? 1 : 0, 1);
-  w.putSigned(ais::degreesToLongitude(m.lon), 28);
-  w.putSigned(ais::degreesToLatitude(m.lat), 27);
-  w.put(ais::degreesToCourse(m.cog), 12);
-  w.put(ais::degreesToHeading(m.heading), 9);
-  w.put(std::min(m.second, 63U), 6);
+  motion(w, m);
   w.put(std::min(m.maneuver, 3U), 2);
   w.put(0, 3);  // spare
   w.put(m.raim ? 1 : 0, 1);
@@ -129,13 +135,7 @@ AisPayload aisPayload(const AisPositionB& m) {
   BitWriter w;
   header(w, 18, m.repeat, m.mmsi);
   w.put(0, 8);  // reserved for regional applications
-  w.put(ais::mpsToSpeed(m.sog ? std::optional<double>(knotsToMps(*m.sog)) : std::nullopt), 10);
-  w.put(m.accuracy ? 1 : 0, 1);
-  w.putSigned(ais::degreesToLongitude(m.lon), 28);
-  w.putSigned(ais::degreesToLatitude(m.lat), 27);
-  w.put(ais::degreesToCourse(m.cog), 12);
-  w.put(ais::degreesToHeading(m.heading), 9);
-  w.put(std::min(m.second, 63U), 6);
+  motion(w, m);
   w.put(0, 2);  // reserved for regional applications
   w.put(m.cs_unit ? 1 : 0, 1);
   w.put(m.display ? 1 : 0, 1);

@@ -11,17 +11,11 @@
 namespace usvplan::live {
 
 ApbFields apbFields(const AutopilotCommand& c) {
-  ApbFields f;
-  f.valid = c.mode != DemandMode::Void;
-  f.cross_track_error_m = c.cross_track_error;
-  f.arrival_circle_entered = c.arrival_circle_entered;
-  f.perpendicular_passed = c.perpendicular_passed;
-  f.bearing_origin_to_destination = c.bearing_origin_to_destination;
-  f.destination_id = c.destination_id;
-  f.bearing_to_destination = c.bearing_to_destination;
-  f.heading_to_steer = c.heading_to_steer;
-  f.mode = f.valid ? 'A' : 'N';
-  return f;
+  const bool valid = c.mode != DemandMode::Void;
+  return {.valid = valid, .cross_track_error_m = c.cross_track_error, .arrival_circle_entered = c.arrival_circle_entered,
+          .perpendicular_passed = c.perpendicular_passed, .bearing_origin_to_destination = c.bearing_origin_to_destination,
+          .destination_id = c.destination_id, .bearing_to_destination = c.bearing_to_destination,
+          .heading_to_steer = c.heading_to_steer, .mode = valid ? 'A' : 'N'};
 }
 
 SpeedDemand speedDemand(const AutopilotCommand& c) {

@@ -71,6 +71,17 @@ void dimensions(AisReport& r, unsigned bow, unsigned stern, unsigned port, unsig
   r.beam = ais::beamFromDimensions(port, starboard);
 }
 
+/// What every position report carries (types 1-3, 18 and 19 name these members alike).
+template <class PositionMessage>
+void motion(AisReport& r, const PositionMessage& m) {
+  r.position = aisPosition(m.lat, m.lon);
+  r.sog = ais::speedToMps(m.speed);
+  r.cog = ais::courseToDegrees(m.course);
+  r.heading = ais::headingToDegrees(m.heading);
+  if (m.second < 60) r.second = m.second;
+  r.accuracy = m.accuracy;
+}
+
 }  // namespace
 
 struct GpsdDecoder::Impl {
@@ -161,34 +172,17 @@ GpsdReport GpsdDecoder::decode(std::string_view line, UtcSeconds utc_received) {
     case 2:
     case 3: {
       const auto& m = a.type1;
-      r.position = aisPosition(m.lat, m.lon);
-      r.sog = ais::speedToMps(m.speed);
-      r.cog = ais::courseToDegrees(m.course);
-      r.heading = ais::headingToDegrees(m.heading);
+      motion(r, m);
       r.rot = ais::turnToDegreesPerMinute(m.turn);
       r.nav_status = m.status;
-      if (m.second < 60) r.second = m.second;
-      r.accuracy = m.accuracy;
       break;
     }
-    case 18: {
-      const auto& m = a.type18;
-      r.position = aisPosition(m.lat, m.lon);
-      r.sog = ais::speedToMps(m.speed);
-      r.cog = ais::courseToDegrees(m.course);
-      r.heading = ais::headingToDegrees(m.heading);
-      if (m.second < 60) r.second = m.second;
-      r.accuracy = m.accuracy;
+    case 18:
+      motion(r, a.type18);
       break;
-    }
     case 19: {
       const auto& m = a.type19;
-      r.position = aisPosition(m.lat, m.lon);
-      r.sog = ais::speedToMps(m.speed);
-      r.cog = ais::courseToDegrees(m.course);
-      r.heading = ais::headingToDegrees(m.heading);
-      if (m.second < 60) r.second = m.second;
-      r.accuracy = m.accuracy;
+      motion(r, m);
       r.name = text(m.shipname);
       r.ship_type = m.shiptype;
       dimensions(r, m.to_bow, m.to_stern, m.to_port, m.to_starboard);

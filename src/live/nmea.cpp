@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "usvplan/core/civil_date.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/live/units.hpp"
 
@@ -15,24 +16,6 @@ namespace usvplan::live {
 namespace {
 
 constexpr long long kCentisecondsPerDay = 8640000;
-
-// Civil date of a day count since 1970-01-01 (H. Hinnant's days_from_civil inverse).
-struct Civil {
-  int year;
-  unsigned month, day;
-};
-Civil civilFromDays(long long z) {
-  z += 719468;
-  const long long era = (z >= 0 ? z : z - 146096) / 146097;
-  const auto doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const long long y = static_cast<long long>(yoe) + era * 400;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-  const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-  return {static_cast<int>(y + (m <= 2 ? 1 : 0)), m, d};
-}
 
 long long floorDiv(long long a, long long b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0)) ? 1 : 0); }
 
@@ -130,7 +113,7 @@ std::string nmeaTime(UtcSeconds t) {
 }
 
 std::string nmeaDate(UtcSeconds t) {
-  const Civil c = civilFromDays(floorDiv(centiseconds(t, "NMEA date"), kCentisecondsPerDay));
+  const CivilDate c = civilFromDays(floorDiv(centiseconds(t, "NMEA date"), kCentisecondsPerDay));
   return fmt::format("{:02d}{:02d}{:02d}", c.day, c.month, ((c.year % 100) + 100) % 100);
 }
 

@@ -309,12 +309,19 @@ class FleetSearch {
     return {detail::pathCost((*c_)[v], r) + added, pos};
   }
 
-  /// Applies: vessel v loses `drop` and gains `add` (at `pos` of the route without `drop`).
-  void change(std::size_t v, int drop, int add, int pos) {
-    auto& route = routes_[v];
-    if (drop != 0) route.erase(std::find(route.begin(), route.end(), drop));
-    if (add != 0) route.insert(route.begin() + (pos > 0 ? pos : 1), add);
-    improveRoute(v);
+  /// One vessel's part of a move: vessel v loses `drop` and gains `add` (at `pos` of the route
+  /// without `drop`); 0 for neither.
+  struct Change {
+    std::size_t v{0};
+    int drop{0}, add{0}, pos{-1};
+  };
+
+  /// Applies a change.
+  void change(const Change& c) {
+    auto& route = routes_[c.v];
+    if (c.drop != 0) route.erase(std::find(route.begin(), route.end(), c.drop));
+    if (c.add != 0) route.insert(route.begin() + (c.pos > 0 ? c.pos : 1), c.add);
+    improveRoute(c.v);
   }
 
   /// The relocation of one target to another vessel that improves the score most (best, not
@@ -322,8 +329,7 @@ class FleetSearch {
   /// moves that merely shorten a route around it).
   bool relocate() {
     Score best = score();
-    std::size_t from = 0, to = 0;
-    int target = 0, where = -1;
+    Change out, in;  // the best move: a target leaves one route and joins another
     for (std::size_t a = 0; a < routes_.size(); ++a)
       for (std::size_t i = 1; i + 1 < routes_[a].size(); ++i) {
         const int t = routes_[a][i];
@@ -334,23 +340,20 @@ class FleetSearch {
           const Score s = scoreWith(a, ta, b, tb);
           if (!better(s, best)) continue;
           best = s;
-          from = a;
-          to = b;
-          target = t;
-          where = pos;
+          out = {a, t, 0, 0};
+          in = {b, 0, t, pos};
         }
       }
-    if (target == 0) return false;
-    change(from, target, 0, 0);
-    change(to, 0, target, where);
+    if (out.drop == 0) return false;
+    change(out);
+    change(in);
     return true;
   }
 
   /// The exchange of two targets between two vessels that improves the score most.
   bool swap() {
     Score best = score();
-    std::size_t va = 0, vb = 0;
-    int ta_target = 0, tb_target = 0, pos_in_a = -1, pos_in_b = -1;
+    Change first, second;  // the best swap: each vessel gives its target for the other's
     for (std::size_t a = 0; a < routes_.size(); ++a)
       for (std::size_t b = a + 1; b < routes_.size(); ++b)
         for (std::size_t i = 1; i + 1 < routes_[a].size(); ++i)
@@ -361,16 +364,12 @@ class FleetSearch {
             const Score s = scoreWith(a, ta, b, tb);
             if (!better(s, best)) continue;
             best = s;
-            va = a;
-            vb = b;
-            ta_target = t;
-            tb_target = u;
-            pos_in_a = pos_u;
-            pos_in_b = pos_t;
+            first = {a, t, u, pos_u};
+            second = {b, u, t, pos_t};
           }
-    if (ta_target == 0) return false;
-    change(va, ta_target, tb_target, pos_in_a);
-    change(vb, tb_target, ta_target, pos_in_b);
+    if (first.drop == 0) return false;
+    change(first);
+    change(second);
     return true;
   }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "picture_files.hpp"
+
 namespace usvplan {
 
 namespace {
@@ -116,17 +118,7 @@ void drawPlans(Canvas& canvas, const Scenario& s, const std::vector<PlanResult>&
 
 void drawPlanPictures(const Scenario& s, const std::vector<PlanResult>& plans, const std::string& svg,
                       const std::string& png, const PictureOptions& options) {
-  const MapLayout layout(s.bounds, options);
-  if (!svg.empty()) {
-    Canvas canvas(CanvasFormat::Svg, layout);
-    drawPlans(canvas, s, plans);
-    canvas.save(svg);
-  }
-  if (!png.empty()) {
-    Canvas canvas(CanvasFormat::Png, layout);
-    drawPlans(canvas, s, plans);
-    canvas.save(png);
-  }
+  detail::drawToFiles(MapLayout(s.bounds, options), svg, png, [&](Canvas& canvas) { drawPlans(canvas, s, plans); });
 }
 
 void drawPlanPictures(const Scenario& s, const std::vector<PlanResult>& plans, const std::string& svg,

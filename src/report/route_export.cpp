@@ -6,9 +6,11 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 #include <sstream>
+#include <utility>
 
 #include "usvplan/core/error.hpp"
 
@@ -131,28 +133,44 @@ RouteFormat routeFormatOf(const std::filesystem::path& file) {
                                ext.empty() ? std::string("no extension") : "'" + ext + "'", routeExtensions()));
 }
 
+namespace {
+
+/// The route's name and description as a GPX element's <name> and <desc>, each when given.
+void gpxNameAndDesc(pugi::xml_node element, const RouteExport& r) {
+  if (!r.name.empty()) textChild(element, "name", r.name);
+  if (!r.description.empty()) textChild(element, "desc", r.description);
+}
+
+/// The document's root element `name` with its attributes (version, namespaces), in order.
+pugi::xml_node rootElement(pugi::xml_document& doc, const char* name,
+                           std::initializer_list<std::pair<const char*, const char*>> attributes) {
+  pugi::xml_node root = doc.append_child(name);
+  for (const auto& [key, value] : attributes) root.append_attribute(key) = value;
+  return root;
+}
+
+}  // namespace
+
 std::string routeToGpx(const RouteExport& r) {
   check(r);
   pugi::xml_document doc = xmlDocument();
-  pugi::xml_node gpx = doc.append_child("gpx");
-  gpx.append_attribute("version") = "1.1";
-  gpx.append_attribute("creator") = "usvplan";
-  gpx.append_attribute("xmlns") = "http://www.topografix.com/GPX/1/1";
-  gpx.append_attribute("xmlns:xsi") = "http://www.w3.org/2001/XMLSchema-instance";
-  gpx.append_attribute("xsi:schemaLocation") = "http://www.topografix.com/GPX/1/1 http://www.topografix.com/GPX/1/1/gpx.xsd";
-  // OpenCPN reads its extensions by this exact prefix ("opencpn:arrival_radius").
-  gpx.append_attribute("xmlns:opencpn") = "http://www.opencpn.org";
-  gpx.append_attribute("xmlns:usvplan") = kUsvplanNamespace;
+  pugi::xml_node gpx = rootElement(
+      doc, "gpx",
+      {{"version", "1.1"},
+       {"creator", "usvplan"},
+       {"xmlns", "http://www.topografix.com/GPX/1/1"},
+       {"xmlns:xsi", "http://www.w3.org/2001/XMLSchema-instance"},
+       {"xsi:schemaLocation", "http://www.topografix.com/GPX/1/1 http://www.topografix.com/GPX/1/1/gpx.xsd"},
+       {"xmlns:opencpn", "http://www.opencpn.org"},  // OpenCPN reads its extensions by this exact prefix
+       {"xmlns:usvplan", kUsvplanNamespace}});
 
   pugi::xml_node meta = gpx.append_child("metadata");
-  if (!r.name.empty()) textChild(meta, "name", r.name);
-  if (!r.description.empty()) textChild(meta, "desc", r.description);
+  gpxNameAndDesc(meta, r);
 
   // GPX 1.1 fixes the order of a point's children: ele, time, ..., name, cmt, desc, ..., extensions.
   if (!r.route.empty()) {
     pugi::xml_node rte = gpx.append_child("rte");
-    if (!r.name.empty()) textChild(rte, "name", r.name);
-    if (!r.description.empty()) textChild(rte, "desc", r.description);
+    gpxNameAndDesc(rte, r);
     for (const RouteWaypoint& w : r.route) {
       pugi::xml_node p = rte.append_child("rtept");
       p.append_attribute("lat") = degrees(w.position.lat).c_str();
@@ -167,8 +185,7 @@ std::string routeToGpx(const RouteExport& r) {
   }
   if (!r.track.empty()) {
     pugi::xml_node trk = gpx.append_child("trk");
-    if (!r.name.empty()) textChild(trk, "name", r.name);
-    if (!r.description.empty()) textChild(trk, "desc", r.description);
+    gpxNameAndDesc(trk, r);
     pugi::xml_node seg = trk.append_child("trkseg");
     for (const TrackFix& f : r.track) {
       pugi::xml_node p = seg.append_child("trkpt");
@@ -186,9 +203,8 @@ std::string routeToGpx(const RouteExport& r) {
 std::string routeToKml(const RouteExport& r) {
   check(r);
   pugi::xml_document doc = xmlDocument();
-  pugi::xml_node kml = doc.append_child("kml");
-  kml.append_attribute("xmlns") = "http://www.opengis.net/kml/2.2";
-  kml.append_attribute("xmlns:gx") = "http://www.google.com/kml/ext/2.2";
+  pugi::xml_node kml =
+      rootElement(doc, "kml", {{"xmlns", "http://www.opengis.net/kml/2.2"}, {"xmlns:gx", "http://www.google.com/kml/ext/2.2"}});
   pugi::xml_node d = kml.append_child("Document");
   textChild(d, "name", r.name);
   if (!r.description.empty()) textChild(d, "description", r.description);

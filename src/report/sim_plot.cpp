@@ -10,6 +10,8 @@
 #include <functional>
 #include <limits>
 
+#include "picture_files.hpp"
+
 namespace usvplan {
 
 double runDuration(const SimResult& r) {
@@ -261,17 +263,7 @@ void drawRun(Canvas& canvas, const Scenario& s, const SimResult& r) {
 
 void drawSimulationPictures(const Scenario& s, const SimResult& r, const std::string& svg, const std::string& png,
                             const PictureOptions& options) {
-  const MapLayout layout(s.bounds, options);
-  if (!svg.empty()) {
-    Canvas canvas(CanvasFormat::Svg, layout);
-    drawRun(canvas, s, r);
-    canvas.save(svg);
-  }
-  if (!png.empty()) {
-    Canvas canvas(CanvasFormat::Png, layout);
-    drawRun(canvas, s, r);
-    canvas.save(png);
-  }
+  detail::drawToFiles(MapLayout(s.bounds, options), svg, png, [&](Canvas& canvas) { drawRun(canvas, s, r); });
 }
 
 void drawSimulationPictures(const Scenario& s, const SimResult& r, const std::string& svg, const std::string& png) {
