@@ -7,7 +7,6 @@
 // no feasible path, 2 for bad input.
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -22,6 +21,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/sim/parameter_catalog.hpp"
 #include "usvplan/sim/simulator.hpp"
@@ -52,24 +52,6 @@ struct PlanOptions {
   bool tree{false};
   bool no_timings{false};
 };
-
-/// "x,y" in metres; anything else is bad input naming the option.
-Vec2 parsePoint(const std::string& text, const char* option) {
-  const auto bad = [&] {
-    return InputError("", option, fmt::format("expected x,y in metres (e.g. -430,-346), got '{}'", text));
-  };
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) throw bad();
-  auto number = [&](const std::string& s) {
-    if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw bad();
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) throw bad();
-    return v;
-  };
-  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
-}
 
 std::vector<std::string> splitNames(const std::string& list) {
   std::vector<std::string> names;
@@ -269,15 +251,14 @@ int runPlan(const PlanOptions& o) {
 Runner registerPlan(CLI::App& app) {
   auto* sub = app.add_subcommand("plan", "Plan a global path with one or more planners");
   auto opt = std::make_shared<PlanOptions>();
-  sub->add_option("scenario", opt->scenario, "Scenario YAML file")->required();
+  addScenarioArgument(*sub, opt->scenario);
   sub->add_option("--planner", opt->planners,
                   "Planner name, or several comma-separated (" + joinNames(globalPlannerNames()) + ")")
       ->capture_default_str();
-  sub->add_option("--seed", opt->seed, "Random seed: the same seed gives the same plan")->capture_default_str();
-  sub->add_option("--iterations", opt->iterations, "Iteration / expansion budget (default: the planner's)");
+  addSeedOption(*sub, opt->seed);
+  addIterationsOption(*sub, opt->iterations);
   sub->add_option("--time-limit", opt->time_limit, "CPU-time budget in s (the run then depends on the machine)");
-  sub->add_option("--start", opt->start, "Start position x,y in metres (default: the scenario's)");
-  sub->add_option("--goal", opt->goal, "Goal position x,y in metres (default: the scenario's)");
+  addStartGoalOptions(*sub, opt->start, opt->goal);
   sub->add_option("--json", opt->json, "Write the result as JSON to F ('-': to stdout, instead of the summary)");
   sub->add_flag("--gap", opt->gap, "Add optimality_gap = sailing_time / reference sailing time - 1 (reference cached in out/.cache/)");
   sub->add_flag("--tree", opt->tree, "Record the sampling planners' tree edges (JSON \"tree\", pictures)");

@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -19,6 +18,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/report/sim_json.hpp"
@@ -40,24 +40,6 @@ struct SimulateOptions {
   std::string export_file, export_start;
   bool no_timings{false};
 };
-
-/// "x,y" in metres; anything else is bad input naming the option.
-Vec2 parsePoint(const std::string& text, const char* option) {
-  const auto bad = [&] {
-    return InputError("", option, fmt::format("expected x,y in metres (e.g. -430,-346), got '{}'", text));
-  };
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) throw bad();
-  const auto number = [&](const std::string& s) {
-    if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) throw bad();
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) throw bad();
-    return v;
-  };
-  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
-}
 
 /// Writes `text` to file `name`, or to stdout for "-".
 void writeText(const std::string& name, const char* option, const std::string& text) {
@@ -150,15 +132,14 @@ int run(const SimulateOptions& o) {
 Runner registerSimulate(CLI::App& app) {
   auto opts = std::make_shared<SimulateOptions>();
   CLI::App* sub = app.add_subcommand("simulate", "Simulate a voyage: global plan, local planner, ships, current");
-  sub->add_option("scenario", opts->scenario, "scenario file (YAML, format 1)")->required();
-  sub->add_option("--global", opts->global, "global planner (see `usvplan plan --help`)")->capture_default_str();
+  addScenarioArgument(*sub, opts->scenario);
+  addGlobalPlannerOption(*sub, "--global", opts->global);
   sub->add_option("--local", opts->local,
                   "local planner: " + joinNames(localPlannerNames()) + ", or one the scenario defines (local_planners:)")
       ->capture_default_str();
-  sub->add_option("--seed", opts->seed, "random seed: same seed, same run")->capture_default_str();
-  sub->add_option("--iterations", opts->iterations, "global planner's iteration budget (default: the planner's)");
-  sub->add_option("--start", opts->start, "start position x,y in metres (replaces the scenario's)");
-  sub->add_option("--goal", opts->goal, "goal position x,y in metres (replaces the scenario's)");
+  addSeedOption(*sub, opts->seed);
+  addIterationsOption(*sub, opts->iterations);
+  addStartGoalOptions(*sub, opts->start, opts->goal);
   sub->add_option("--json", opts->json, "write the result as JSON to F (- for stdout)");
   sub->add_flag("--no-timings", opts->no_timings,
                 "leave the CPU-time fields out of the JSON: the same seed then gives byte-identical output");

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/global/planner.hpp"
 #include "usvplan/report/plot.hpp"
@@ -160,12 +161,12 @@ int runSweepCommand(const SweepCliOptions& o) {
 Runner registerSweep(CLI::App& app) {
   auto opt = std::make_shared<SweepCliOptions>();
   CLI::App* sub = app.add_subcommand("sweep", "Parameter study: every metric against one or more scenario keys (Figs. 11-12)");
-  sub->add_option("scenario", opt->scenario, "Scenario file (YAML, format 1)")->required();
+  addScenarioArgument(*sub, opt->scenario);
   sub->add_option("--param", opt->params, "KEY=V1,V2,... (planner.<name>, vessel.<field>, inflation); several give a grid")->required();
-  sub->add_option("--planner", opt->planner, "Global planner")->capture_default_str();
+  addGlobalPlannerOption(*sub, "--planner", opt->planner);
   sub->add_option("--local", opt->local, "Local planner: simulate each run instead of planning only");
   sub->add_option("--runs", opt->runs, "Seeds 1..N per grid point")->capture_default_str()->check(CLI::Range(1, 100000));
-  sub->add_option("--iterations", opt->iterations, "Iteration budget of the sampling planners");
+  addIterationsOption(*sub, opt->iterations);
   sub->add_option("--out", opt->out, "Output folder")->capture_default_str();
   return [opt] { return runSweepCommand(*opt); };
 }

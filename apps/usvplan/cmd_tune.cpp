@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "options.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/global/planner.hpp"
 #include "usvplan/local/planner.hpp"
@@ -36,13 +37,10 @@ struct TuneCliOptions {
 };
 
 nlohmann::json evaluationJson(const study::Evaluation& e) {
-  nlohmann::json j;
-  j["objective"] = e.objective;
-  j["reached"] = e.reached;
-  j["collisions"] = e.collisions;
-  j["noncompliant"] = e.noncompliant;
-  j["encounters"] = e.encounters;
-  j["mean_time_reached"] = std::isfinite(e.mean_time_reached) ? nlohmann::json(e.mean_time_reached) : nlohmann::json(nullptr);
+  nlohmann::json j{{"objective", e.objective},       {"reached", e.reached},       {"collisions", e.collisions},
+                   {"noncompliant", e.noncompliant}, {"encounters", e.encounters},
+                   {"mean_time_reached", std::isfinite(e.mean_time_reached) ? nlohmann::json(e.mean_time_reached)
+                                                                            : nlohmann::json(nullptr)}};
   for (const auto& r : e.outcomes)
     j["scenarios"].push_back({{"reached", r.reached}, {"sailing_time", r.sailing_time}, {"path_length", r.path_length},
                               {"collisions", r.collisions}, {"noncompliant", r.noncompliant}, {"encounters", r.encounters},
@@ -137,9 +135,9 @@ Runner registerTune(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--algorithm", opt->algorithm, "neldermead, bobyqa, cobyla or sbplx (NLopt)")->capture_default_str();
-  sub->add_option("--planner", opt->planner, "Global planner")->capture_default_str();
+  addGlobalPlannerOption(*sub, "--planner", opt->planner);
   sub->add_option("--local", opt->local, "Local planner")->capture_default_str();
-  sub->add_option("--iterations", opt->iterations, "Iteration budget of the sampling planners (default: rrt_iterations)");
+  addIterationsOption(*sub, opt->iterations);
   sub->add_option("--jobs", opt->jobs, "Threads evaluating one candidate's scenarios (results do not depend on it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
