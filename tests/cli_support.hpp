@@ -24,6 +24,9 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// The source tree's scenarios/ folder.
+inline const std::filesystem::path kScenes = std::filesystem::path(USVPLAN_SOURCE_DIR) / "scenarios";
+
 inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 /// An empty folder of this process for `tag`, made on first use.

@@ -22,12 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kBad = fs::path(USVPLAN_SOURCE_DIR) / "tests/data/bad";
-const fs::path kScenes = fs::path(USVPLAN_SOURCE_DIR) / "scenarios";
-
 namespace cli_test = usvplan::cli_test;
-using cli_test::CliRun;
-using cli_test::quoted;
-using cli_test::slurp;
+using namespace usvplan::cli_test;
 fs::path scratchDir() { return cli_test::scratchDir("cli-check"); }
 CliRun runCli(const std::string& args) { return cli_test::runCli(args, scratchDir()); }
 

@@ -20,12 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kScenes = fs::path(USVPLAN_SOURCE_DIR) / "scenarios";
-
 namespace cli_test = usvplan::cli_test;
-using cli_test::CliRun;
-using cli_test::quoted;
-using cli_test::slurp;
+using namespace usvplan::cli_test;
 fs::path scratchDir() { return cli_test::scratchDir("cli-simulate"); }
 CliRun runCli(const std::string& args) { return cli_test::runCli(args, scratchDir()); }
 
@@ -132,22 +128,23 @@ TEST(CliSimulate, GoalNotReachedInTimeExitsOne) {
 }
 
 TEST(CliSimulate, BadInputExitsTwoWithOneLine) {
-  const CliRun unknown_local = runCli("simulate " + kScene1 + " --global astar --local no-such");
-  EXPECT_EQ(unknown_local.code, 2);
-  EXPECT_NE(unknown_local.err.find("--local"), std::string::npos) << unknown_local.err;
-  const CliRun unknown_global = runCli("simulate " + kScene1 + " --global no-such --local none");
-  EXPECT_EQ(unknown_global.code, 2);
-  EXPECT_NE(unknown_global.err.find("no-such"), std::string::npos) << unknown_global.err;
-  const CliRun missing = runCli("simulate " + quoted(scratchDir() / "nowhere.yaml") + " --local none");
-  EXPECT_EQ(missing.code, 2);
-  const CliRun bad_start = runCli("simulate " + kScene1 + " --local none --start 1,two");
-  EXPECT_EQ(bad_start.code, 2);
-  EXPECT_NE(bad_start.err.find("--start"), std::string::npos) << bad_start.err;
-  const CliRun off_map = runCli("simulate " + kScene1 + " --local none --goal 900,0");
-  EXPECT_EQ(off_map.code, 2);
-  EXPECT_NE(off_map.err.find("--goal"), std::string::npos) << off_map.err;
-  const CliRun both_stdout = runCli("simulate " + kScene1 + " --local none --json - --csv -");
-  EXPECT_EQ(both_stdout.code, 2);
+  struct BadRun {
+    std::string args;       ///< after "simulate "
+    const char* in_error;  ///< what the message names; "" for nothing in particular
+  };
+  const BadRun cases[] = {
+      {kScene1 + " --global astar --local no-such", "--local"},
+      {kScene1 + " --global no-such --local none", "no-such"},
+      {quoted(scratchDir() / "nowhere.yaml") + " --local none", ""},
+      {kScene1 + " --local none --start 1,two", "--start"},
+      {kScene1 + " --local none --goal 900,0", "--goal"},
+      {kScene1 + " --local none --json - --csv -", ""},
+  };
+  for (const BadRun& c : cases) {
+    const CliRun r = runCli("simulate " + c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.in_error), std::string::npos) << c.args << ": " << r.err;
+  }
 }
 
 TEST(CliSimulate, SameSeedSameOutput) {

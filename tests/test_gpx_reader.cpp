@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "cli_support.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/data/gpx_reader.hpp"
@@ -25,6 +27,14 @@ fs::path write(const std::string& name, const std::string& text) {
 const char* kHead =
     "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     "<gpx version=\"1.1\" creator=\"test\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n";
+
+/// The stations as "name (lat, lon) | …", the degrees in their shortest exact form.
+std::string listed(const std::vector<NamedPosition>& stations) {
+  std::string s;
+  for (const NamedPosition& p : stations)
+    s += fmt::format("{}{} ({}, {})", s.empty() ? "" : " | ", p.name, p.position.lat, p.position.lon);
+  return s;
+}
 
 /// The InputError reading `text` raises (fails the test when it reads).
 InputError refusal(const std::string& name, const std::string& text) {
@@ -50,15 +60,8 @@ TEST(GpxReader, TakesTheFirstRoutesPointsWithTheirNames) {
                            "  <rtept lat=\"55.22\" lon=\"10.87\"><ele>0</ele><name>Buoy &amp; C</name></rtept>\n"
                            "</rte>\n"
                            "<rte><rtept lat=\"0\" lon=\"0\"><name>second route</name></rtept></rte>\n</gpx>\n";
-  const std::vector<NamedPosition> s = readGpxStations(write("route.gpx", text));
-  ASSERT_EQ(s.size(), 3u);
-  EXPECT_EQ(s[0].name, "Buoy A");
-  EXPECT_EQ(s[1].name, "WP2");  // unnamed: by its place in the file
-  EXPECT_EQ(s[2].name, "Buoy & C");
-  EXPECT_EQ(s[0].position.lat, 55.2);
-  EXPECT_EQ(s[0].position.lon, 10.85);
-  EXPECT_EQ(s[1].position.lat, 55.21);
-  EXPECT_EQ(s[1].position.lon, -0.5);
+  // The unnamed point is named by its place in the file.
+  EXPECT_EQ(listed(readGpxStations(write("route.gpx", text))), "Buoy A (55.2, 10.85) | WP2 (55.21, -0.5) | Buoy & C (55.22, 10.87)");
 }
 
 TEST(GpxReader, WithoutARouteTakesTheWaypoints) {
@@ -67,11 +70,7 @@ TEST(GpxReader, WithoutARouteTakesTheWaypoints) {
                            "<wpt lat=\"-33.9\" lon=\"151.2\"><name>S1</name></wpt>\n"
                            "<wpt lat=\"-33.91\" lon=\"151.21\"></wpt>\n"
                            "<trk><trkseg><trkpt lat=\"0\" lon=\"0\"/></trkseg></trk>\n</gpx>\n";
-  const std::vector<NamedPosition> s = readGpxStations(write("wpt.gpx", text));
-  ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[0].name, "S1");
-  EXPECT_EQ(s[1].name, "WP2");
-  EXPECT_EQ(s[1].position.lon, 151.21);
+  EXPECT_EQ(listed(readGpxStations(write("wpt.gpx", text))), "S1 (-33.9, 151.2) | WP2 (-33.91, 151.21)");
 }
 
 TEST(GpxReader, ReadsGpx10AndPrefixedElements) {

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace usvplan;
 using nlohmann::json;
 
-const fs::path kScenes = fs::path(USVPLAN_SOURCE_DIR) / "scenarios";
+using usvplan::cli_test::kScenes;
 
 std::string header(double side) {
   return "format: 1\nbounds: [[0, 0], [" + std::to_string(side) + ", " + std::to_string(side) +
@@ -175,11 +175,8 @@ TEST(Limits, TenThousandShipsAreRefusedBySimulateWithAClearMessage) {
             std::to_string(100 + (i / 100) * 18) + "], velocity: [1, 0]}\n";
   const Scenario s = loadScenarioFromString(yaml, ".", "ships.yaml");
   ASSERT_EQ(s.ships.size(), 10000u);
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "astar";
-  req.local_planner = "dwa";
-  const std::string why = refusal([&] { test_support::simulate(req); });
+  const std::string why =
+      refusal([&] { test_support::simulate({.scenario = &s, .global_planner = "astar", .local_planner = "dwa"}); });
   EXPECT_NE(why.find("ships: 10000 ships over 6000 control steps"), std::string::npos) << why;
   EXPECT_NE(why.find("at most"), std::string::npos) << why;
 }
@@ -187,11 +184,8 @@ TEST(Limits, TenThousandShipsAreRefusedBySimulateWithAClearMessage) {
 TEST(Limits, OverlongSimulationIsRefused) {
   const Scenario s = loadScenarioFromString(header(500) + "planner: {sim_time_limit: 1000000, control_rate: 1000}\n", ".",
                                             "long.yaml");
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "astar";
-  req.local_planner = "none";
-  const std::string why = refusal([&] { test_support::simulate(req); });
+  const std::string why =
+      refusal([&] { test_support::simulate({.scenario = &s, .global_planner = "astar", .local_planner = "none"}); });
   EXPECT_NE(why.find("planner.sim_time_limit"), std::string::npos) << why;
   EXPECT_NE(why.find("control steps"), std::string::npos) << why;
 }

@@ -17,16 +17,15 @@ namespace {
 using namespace usvplan;
 using namespace usvplan::live;
 
+// The decision both tests send (docs/live.md shows its lines): 3.2 m/s, turning to port at
+// 0.05 rad/s, giving way to TS1 on the way to WP2.
+AutopilotCommand giveWayDecision() {
+  return {.utc = 1704110401.25, .command = {3.2, 0.05}, .heading_to_steer = 312.4, .bearing_origin_to_destination = 310.0,
+          .bearing_to_destination = 311.2, .destination_id = "WP2", .cross_track_error = -15.0, .note = "give-way TS1"};
+}
+
 TEST(LiveAutopilot, OneDecisionInThreeForms) {
-  AutopilotCommand c;
-  c.utc = 1704110401.25;
-  c.command = {3.2, 0.05};  // 3.2 m/s, turning to port at 0.05 rad/s
-  c.heading_to_steer = 312.4;
-  c.bearing_origin_to_destination = 310.0;
-  c.bearing_to_destination = 311.2;
-  c.destination_id = "WP2";
-  c.cross_track_error = -15.0;
-  c.note = "give-way TS1";
+  AutopilotCommand c = giveWayDecision();
   const AutopilotLines lines = encodeAutopilot(c);
   EXPECT_EQ(lines.apb.substr(0, lines.apb.find('*')), "$INAPB,A,A,0.008,R,N,V,V,310.0,T,WP2,311.2,T,312.4,T,A");
   EXPECT_EQ(lines.speed_demand.substr(0, lines.speed_demand.find('*')), "$PUSVS,3.20,-2.86,A,120001.25");
@@ -63,15 +62,7 @@ TEST(LiveAutopilot, TheDocumentedExampleIsWhatIsSent) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string doc = ss.str();
-  AutopilotCommand c;
-  c.utc = 1704110401.25;
-  c.command = {3.2, 0.05};
-  c.heading_to_steer = 312.4;
-  c.bearing_origin_to_destination = 310.0;
-  c.bearing_to_destination = 311.2;
-  c.destination_id = "WP2";
-  c.cross_track_error = -15.0;
-  c.note = "give-way TS1";
+  const AutopilotCommand c = giveWayDecision();
   const AutopilotLines lines = encodeAutopilot(c);
   const auto line = [](std::string s) { return s.substr(0, s.find_first_of("\r\n")); };
   EXPECT_NE(doc.find(line(lines.apb)), std::string::npos) << line(lines.apb);

@@ -224,9 +224,7 @@ TEST(CoastlineS57, BuildReportsGdal) { EXPECT_EQ(s57Support().rfind("GDAL ", 0),
 TEST(CoastlineS57, LandAreasProjectedAndClipped) {
   const fs::path chart = writeChart(scratch() / "oslo.000");
   const LocalProjection proj(kOslo);
-  CoastlineOptions o;
-  o.tolerance = 0;
-  const Coastline c = readCoastline(chart, kArea, proj, o);
+  const Coastline c = readCoastline(chart, kArea, proj, {.tolerance = 0});
   // The square, the two triangles and the clipped mainland; not the far island, point or line.
   ASSERT_EQ(c.land.size(), 4u);
   for (const Polygon& p : c.land) {
@@ -268,9 +266,7 @@ TEST(CoastlineS57, LandAreasProjectedAndClipped) {
 TEST(CoastlineS57, SimplifiedToTheTolerance) {
   const fs::path chart = writeChart(scratch() / "oslo.000");
   const LocalProjection proj(kOslo);
-  CoastlineOptions o;
-  o.tolerance = 25.0;
-  const Coastline c = readCoastline(chart, kArea, proj, o);
+  const Coastline c = readCoastline(chart, kArea, proj, {.tolerance = 25.0});
   ASSERT_EQ(c.land.size(), 4u);
   // The densified square (hundreds of vertices in metres) is back to about its four corners.
   const Polygon* square = landAt(c.land, proj, {10.600, 59.915});
@@ -295,9 +291,7 @@ TEST(CoastlineS57, AnyFileGdalRecognisesAsS57) {
 TEST(CoastlineS57, MissingLayerListsTheLayersPresent) {
   const fs::path dir = scratch();
   const fs::path chart = writeChart(dir / "oslo.000");
-  CoastlineOptions o;
-  o.layer = "DEPARE";
-  const std::string e = refusal([&] { readCoastline(chart, kArea, LocalProjection(kOslo), o); });
+  const std::string e = refusal([&] { readCoastline(chart, kArea, LocalProjection(kOslo), {.layer = "DEPARE"}); });
   EXPECT_NE(e.find(chart.string() + ": layer: no layer 'DEPARE' in the chart: its layers are "), std::string::npos) << e;
   for (const char* layer : {"COALNE", "LNDARE", "M_COVR"}) EXPECT_NE(e.find(layer), std::string::npos) << e;
   EXPECT_EQ(e.find("DSID"), std::string::npos) << e;  // the header record is not a layer to choose
@@ -314,9 +308,7 @@ TEST(CoastlineS57, MissingLayerListsTheLayersPresent) {
 
 TEST(CoastlineS57, LayerWithoutPolygonsIsRefused) {
   const fs::path chart = writeChart(scratch() / "oslo.000");
-  CoastlineOptions o;
-  o.layer = "COALNE";
-  const std::string e = refusal([&] { readCoastline(chart, kArea, LocalProjection(kOslo), o); });
+  const std::string e = refusal([&] { readCoastline(chart, kArea, LocalProjection(kOslo), {.layer = "COALNE"}); });
   EXPECT_NE(e.find("layer: layer COALNE has no polygon features (1 feature: 0 points, 1 line, 0 without geometry): no "
                    "land to read (S-57 land areas are LNDARE)"),
             std::string::npos)

@@ -373,12 +373,7 @@ TEST(PlotReplay, SelfContainedPageWithTheRunEmbedded) {
 
 TEST(PlotReplay, TimeVaryingCurrentIsSnapshottedEveryFiveSeconds) {
   Scenario s = smallScenario();
-  CurrentVariation v;
-  v.center_jitter = 10;
-  v.peak_lo = 1;
-  v.peak_hi = 7;
-  v.period = 5;
-  v.seed = 3;
+  const CurrentVariation v{.center_jitter = 10, .peak_lo = 1, .peak_hi = 7, .period = 5, .seed = 3};
   s.current = std::make_shared<TimeVaryingEddyField>(std::vector<Eddy>{Eddy{{60, 60}, {300, 300}, 40}}, Vec2{}, v);
   const SimResult r = simResult(s);  // ~50.9 s
   const fs::path file = tempFile("replay-tv.html");

@@ -24,24 +24,17 @@ namespace {
 // Small, quick scenarios for the end-to-end tests: a 200 m map (a route of about 140 m, 14 s),
 // one ship, at most one island, and a time limit of 1.5 x 14 s + 5 s.
 EncounterGenOptions smallGen() {
-  EncounterGenOptions g;
-  g.half_size = 100;
-  g.min_islands = 0;
-  g.max_islands = 1;
-  g.min_ships = 1;
-  g.max_ships = 1;
-  g.time_limit_factor = 1.5;
-  g.time_limit_margin = 5.0;
-  return g;
+  return {.half_size = 100, .min_islands = 0, .max_islands = 1, .min_ships = 1, .max_ships = 1, .time_limit_factor = 1.5,
+          .time_limit_margin = 5.0};
 }
 
 // Sanitizer builds run these ~25x slower: keep the planners' budgets small.
-EvalOptions quickEval(int jobs) {
-  EvalOptions e;
-  e.iterations = 200;
-  e.jobs = jobs;
-  e.seed = 7;
-  return e;
+EvalOptions quickEval(int jobs) { return {.iterations = 200, .seed = 7, .jobs = jobs}; }
+
+// A tiny tune of `params`: two small training scenarios, one held out.
+TuneOptions tinyTune(const std::string& params, std::uint64_t seed, int evaluations) {
+  return {.params = parseTuneParams(params), .train = 2, .test = 1, .seed = seed, .evaluations = evaluations,
+          .eval = quickEval(2), .gen = smallGen()};
 }
 
 }  // namespace
@@ -202,14 +195,7 @@ TEST(TuneEvaluate, SameResultForOneAndTwoThreads) {
 }
 
 TEST(TuneEndToEnd, SameSeedSameResultForOneAndTwoJobs) {
-  TuneOptions o;
-  o.params = parseTuneParams("dist_weight,obstacle_gain");
-  o.train = 2;
-  o.test = 1;
-  o.seed = 9;
-  o.evaluations = 4;
-  o.gen = smallGen();
-  o.eval = quickEval(2);
+  TuneOptions o = tinyTune("dist_weight,obstacle_gain", 9, 4);
   const TuneResult r2 = runTune(o);
   o.eval.jobs = 1;
   const TuneResult r1 = runTune(o);
@@ -221,14 +207,7 @@ TEST(TuneEndToEnd, SameSeedSameResultForOneAndTwoJobs) {
 }
 
 TEST(TuneEndToEnd, TinyTuneWritesALoadablePlannerBlock) {
-  TuneOptions o;
-  o.params = parseTuneParams("heading_weight,current_gain");
-  o.train = 2;
-  o.test = 1;
-  o.seed = 4;
-  o.evaluations = 10;
-  o.gen = smallGen();
-  o.eval = quickEval(2);
+  TuneOptions o = tinyTune("heading_weight,current_gain", 4, 10);
   int progress_calls = 0;
   o.progress = [&](int done, int budget, double, double) {
     ++progress_calls;
