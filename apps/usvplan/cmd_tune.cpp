@@ -82,15 +82,14 @@ int runTuneCommand(const TuneCliOptions& c) {
     std::ofstream(fs::path(c.out) / "scenarios" / fmt::format("train-{:03}.yaml", i)) << r.training_yaml[i];
   for (std::size_t i = 0; i < r.held_out_yaml.size(); ++i)
     std::ofstream(fs::path(c.out) / "scenarios" / fmt::format("heldout-{:03}.yaml", i)) << r.held_out_yaml[i];
-  nlohmann::json j;
-  j["seed"] = c.seed;
-  j["train"] = c.train;
-  j["test"] = c.test;
-  j["algorithm"] = c.algorithm;
-  j["evaluations_budget"] = c.evaluations;
-  j["evaluations_used"] = r.search.evaluations;
-  j["planner"] = c.planner;
-  j["local"] = c.local;
+  nlohmann::json j{{"seed", c.seed},
+                   {"train", c.train},
+                   {"test", c.test},
+                   {"algorithm", c.algorithm},
+                   {"evaluations_budget", c.evaluations},
+                   {"evaluations_used", r.search.evaluations},
+                   {"planner", c.planner},
+                   {"local", c.local}};
   for (std::size_t i = 0; i < r.params.size(); ++i)
     j["params"].push_back({{"name", r.params[i].name}, {"lo", r.params[i].lo}, {"hi", r.params[i].hi},
                            {"default", r.defaults[i]}, {"tuned", r.tuned[i]}});

@@ -71,28 +71,21 @@ class GridPlanner : public GlobalPlanner {
   std::string name_;
 };
 
-class AStarPlanner final : public GridPlanner {
+/// astar, and astar-bspline when `smooth`: the paper's distance A*, its path raw or smoothed.
+class DistanceAStarPlanner final : public GridPlanner {
  public:
-  explicit AStarPlanner(const GridParams& p) : GridPlanner("astar", p) {}
-
- protected:
-  PlanResult solve(const PlanRequest& req, Rng&, const Stopwatch& clock) override {
-    PlanResult r = namedResult();
-    std::vector<Vec2> path;
-    if (distanceAStar(r, req, params_, clock, path)) finishGridResult(r, req, std::move(path));
-    return r;
-  }
-};
-
-class AStarBSplinePlanner final : public GridPlanner {
- public:
-  explicit AStarBSplinePlanner(const GridParams& p) : GridPlanner("astar-bspline", p) {}
+  DistanceAStarPlanner(const GridParams& p, bool smooth)
+      : GridPlanner(smooth ? "astar-bspline" : "astar", p), smooth_(smooth) {}
 
  protected:
   PlanResult solve(const PlanRequest& req, Rng&, const Stopwatch& clock) override {
     PlanResult r = namedResult();
     std::vector<Vec2> grid_path;
     if (!distanceAStar(r, req, params_, clock, grid_path)) return r;
+    if (!smooth_) {
+      finishGridResult(r, req, std::move(grid_path));
+      return r;
+    }
     const SmoothedRoute smooth = smoothWithBSpline(grid_path, req.scenario->inflated_islands, kSampleSpacing);
     r.extra.emplace_back("astar_length", pathLength(grid_path));
     r.extra.emplace_back("refits", smooth.refits);
@@ -105,6 +98,7 @@ class AStarBSplinePlanner final : public GridPlanner {
 
  private:
   static constexpr double kSampleSpacing = 2.0;  ///< m between curve samples
+  bool smooth_;
 };
 
 class AStarTimePlanner final : public GridPlanner {
@@ -153,10 +147,10 @@ class AStarTimePlanner final : public GridPlanner {
 }  // namespace
 
 std::unique_ptr<GlobalPlanner> makeAStar(const ParamValues& p) {
-  return std::make_unique<AStarPlanner>(GridParams::from(p));
+  return std::make_unique<DistanceAStarPlanner>(GridParams::from(p), false);
 }
 std::unique_ptr<GlobalPlanner> makeAStarBSpline(const ParamValues& p) {
-  return std::make_unique<AStarBSplinePlanner>(GridParams::from(p));
+  return std::make_unique<DistanceAStarPlanner>(GridParams::from(p), true);
 }
 std::unique_ptr<GlobalPlanner> makeAStarTime(const ParamValues& p) {
   return std::make_unique<AStarTimePlanner>(GridParams::from(p));

@@ -149,6 +149,18 @@ pugi::xml_node rootElement(pugi::xml_document& doc, const char* name,
   return root;
 }
 
+/// A KML <Folder> named `folder` holding one <Placemark> named `name` in style `style_url`; the
+/// placemark, for its geometry.
+pugi::xml_node kmlFolderPlacemark(pugi::xml_node document, const char* folder, const std::string& name,
+                                  const char* style_url) {
+  pugi::xml_node f = document.append_child("Folder");
+  textChild(f, "name", folder);
+  pugi::xml_node pm = f.append_child("Placemark");
+  textChild(pm, "name", name);
+  textChild(pm, "styleUrl", style_url);
+  return pm;
+}
+
 }  // namespace
 
 std::string routeToGpx(const RouteExport& r) {
@@ -235,12 +247,7 @@ std::string routeToKml(const RouteExport& r) {
     }
     // A LineString needs two positions; a one-point route is its Placemark alone.
     if (r.route.size() >= 2) {
-      pugi::xml_node route = d.append_child("Folder");
-      textChild(route, "name", "Route");
-      pugi::xml_node pm = route.append_child("Placemark");
-      textChild(pm, "name", r.name);
-      textChild(pm, "styleUrl", "#route");
-      pugi::xml_node line = pm.append_child("LineString");
+      pugi::xml_node line = kmlFolderPlacemark(d, "Route", r.name, "#route").append_child("LineString");
       textChild(line, "tessellate", "1");
       std::string coords;
       for (const RouteWaypoint& w : r.route)
@@ -249,13 +256,8 @@ std::string routeToKml(const RouteExport& r) {
     }
   }
   if (!r.track.empty()) {
-    pugi::xml_node folder = d.append_child("Folder");
-    textChild(folder, "name", "Track");
-    pugi::xml_node pm = folder.append_child("Placemark");
-    textChild(pm, "name", r.name);
-    textChild(pm, "styleUrl", "#track");
     // gx:Track: all <when>s, then all <gx:coord>s, then all <gx:angles>s (KML's schema order).
-    pugi::xml_node track = pm.append_child("gx:Track");
+    pugi::xml_node track = kmlFolderPlacemark(d, "Track", r.name, "#track").append_child("gx:Track");
     for (const TrackFix& f : r.track) textChild(track, "when", formatUtcTime(f.utc_seconds));
     for (const TrackFix& f : r.track)
       textChild(track, "gx:coord", fmt::format("{} {} 0", degrees(f.position.lon), degrees(f.position.lat)));
