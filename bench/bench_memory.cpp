@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_main.hpp"
 #include "usvplan/bench/tables.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/rng.hpp"
@@ -85,7 +86,7 @@ constexpr double kMb = 1024.0 * 1024.0;
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return usvplan::bench_main::guarded("bench_memory", [&] {
     std::size_t nodes = 100000;
     std::vector<std::string> planners = {"coc-rrtstar"};
 #ifdef USVPLAN_HAVE_OMPL
@@ -130,11 +131,5 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bench_memory: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_memory: %s\n", e.what());
-    return 1;
-  }
+  });
 }

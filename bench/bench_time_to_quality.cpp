@@ -26,6 +26,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_main.hpp"
 #include "usvplan/bench/tables.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/rng.hpp"
@@ -122,7 +123,7 @@ std::string formatTime(const std::vector<BarResult>& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
+  return usvplan::bench_main::guarded("bench_time_to_quality", [&] {
     const Options o = parse(argc, argv);
     std::error_code ec;
     const fs::path dir = bench::findScenesDir(o.scenes, fs::read_symlink("/proc/self/exe", ec));
@@ -209,11 +210,5 @@ int main(int argc, char** argv) {
                   100.0 * a.best_gap, a.largest_budget_time, a.largest_budget_time / ref.compute_time, ref.compute_time);
     }
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "bench_time_to_quality: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bench_time_to_quality: %s\n", e.what());
-    return 1;
-  }
+  });
 }

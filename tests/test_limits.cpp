@@ -231,13 +231,20 @@ void dropTimings(json& j) {
   }
 }
 
+/// Runs `args --no-timings` twice: the first run, once both printed the same bytes and neither a
+/// CPU-time field.
+CliRun untimedTwice(const std::string& args) {
+  const CliRun a = cli(args + " --no-timings"), b = cli(args + " --no-timings");
+  EXPECT_EQ(a.out, b.out) << args;
+  EXPECT_EQ(a.out.find("compute_time"), std::string::npos) << args;
+  return a;
+}
+
 TEST(Determinism, PlanJsonIsByteIdenticalForTheSameSeed) {
   const std::string args = "plan '" + (kScenes / "scene1-currents.yaml").string() +
                            "' --planner coc-rrtstar,rrtstar,rrt --seed 3 --iterations 600 --json -";
-  const CliRun a = cli(args + " --no-timings"), b = cli(args + " --no-timings");
+  const CliRun a = untimedTwice(args);
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_EQ(a.out, b.out);
-  EXPECT_EQ(a.out.find("compute_time"), std::string::npos);
   // With timings, the same once they are removed.
   const CliRun c = cli(args), d = cli(args);
   json jc = json::parse(c.out), jd = json::parse(d.out);
@@ -255,10 +262,8 @@ TEST(Determinism, PlanJsonIsByteIdenticalForTheSameSeed) {
 TEST(Determinism, SimulateJsonIsByteIdenticalForTheSameSeed) {
   const std::string args = "simulate '" + (kScenes / "scene2-ships.yaml").string() +
                            "' --global rrtstar --local proposed --seed 2 --iterations 500 --json -";
-  const CliRun a = cli(args + " --no-timings"), b = cli(args + " --no-timings");
+  const CliRun a = untimedTwice(args);
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_EQ(a.out, b.out);
-  EXPECT_EQ(a.out.find("compute_time"), std::string::npos);
   const CliRun c = cli(args);
   json jc = json::parse(c.out);
   EXPECT_TRUE(jc.contains("global_compute_time"));

@@ -14,6 +14,17 @@ def run_cli(cli, *args):
     return out
 
 
+def open_water(name, bounds, start, goal, current, speed=5.0):
+    """A scenario dict (format 1): open water with a uniform current, the goal's tolerance 5 m."""
+    return {
+        "format": 1, "name": name, "bounds": bounds,
+        "start": {"position": start, "heading": 0.0},
+        "goal": {"position": goal, "tolerance": 5.0},
+        "vessel": {"speed": speed, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
+        "current": {"uniform": current},
+    }
+
+
 def test_version_is_the_clis(cli):
     # One version (project() in CMakeLists.txt): the module reports what `usvplan --version` does.
     first = run_cli(cli, "--version").stdout.splitlines()[0]
@@ -38,13 +49,7 @@ def test_bad_file_raises_value_error_with_key_path(tmp_path, scenes):
 
 
 def test_from_dict_validates_like_the_loader():
-    d = {
-        "format": 1, "name": "tiny", "bounds": [[0, 0], [100, 100]],
-        "start": {"position": [10, 10], "heading": 0.0},
-        "goal": {"position": [90, 90], "tolerance": 5.0},
-        "vessel": {"speed": 5.0, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
-        "current": {"uniform": [1.0, 0.0]},
-    }
+    d = open_water("tiny", [[0, 0], [100, 100]], [10, 10], [90, 90], [1.0, 0.0])
     s = usvplan.Scenario.from_dict(d)
     assert s.name == "tiny"
     np.testing.assert_allclose(s.current(np.array([50.0]), np.array([50.0])), [[1.0, 0.0]])
@@ -84,13 +89,7 @@ def test_plan_equals_cli_json(cli, scenes, planner, extra):
 
 
 def test_infeasible_plan_is_reported_not_raised():
-    d = {
-        "format": 1, "name": "river", "bounds": [[0, 0], [200, 100]],
-        "start": {"position": [10, 50], "heading": 0.0},
-        "goal": {"position": [190, 50], "tolerance": 5.0},
-        "vessel": {"speed": 5.0, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
-        "current": {"uniform": [-8.0, 0.0]},
-    }
+    d = open_water("river", [[0, 0], [200, 100]], [10, 50], [190, 50], [-8.0, 0.0])
     r = usvplan.plan(usvplan.Scenario.from_dict(d), planner="astar-time")
     assert not r.feasible
     assert r.sailing_time == float("inf") or not np.isfinite(r.sailing_time)
@@ -143,12 +142,7 @@ def test_parallel_threads_give_the_same_results(scenes):
 
 
 def test_leg_time_closed_form_and_asymmetry(scenes):
-    d = {
-        "format": 1, "name": "u", "bounds": [[0, 0], [1000, 1000]],
-        "start": {"position": [10, 10], "heading": 0.0}, "goal": {"position": [900, 10], "tolerance": 5.0},
-        "vessel": {"speed": 10.0, "max_yaw_rate": 0.5, "max_accel": 1.0, "max_yaw_accel": 1.0, "radius": 1.0},
-        "current": {"uniform": [0.0, 6.0]},
-    }
+    d = open_water("u", [[0, 0], [1000, 1000]], [10, 10], [900, 10], [0.0, 6.0], speed=10.0)
     s = usvplan.Scenario.from_dict(d)
     assert usvplan.leg_time(s, (0, 0), (800, 0)) == pytest.approx(800 / 8.0, rel=1e-9)
     s1 = usvplan.load_scenario(str(scenes / "scene1-currents.yaml"))
