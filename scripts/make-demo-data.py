@@ -170,6 +170,15 @@ def axis(lo, hi, step):
     return [round(lo + i * step, 6) for i in range(n)]
 
 
+def velocity_cdl(var, standard_name, long_name):
+    """The CDL declaration of one current component: int16 packed by SCALE, land as FILL."""
+    attributes = [("standard_name", f'"{standard_name}"'), ("long_name", f'"{long_name}"'), ("units", '"m s-1"'),
+                  ("scale_factor", SCALE), ("add_offset", "0."), ("_FillValue", f"{FILL}s"), ("_DeflateLevel", 5),
+                  ("_Shuffle", '"true"')]
+    return f"\tshort {var}(time, depth, latitude, longitude) ;\n" + "".join(
+        f"\t\t{var}:{key} = {value} ;\n" for key, value in attributes)
+
+
 def write_cdl(path, land_rings):
     lons, lats = axis(*GRID_LON), axis(*GRID_LAT)
     land = [[any(inside(r, lon, lat) for r in land_rings) for lon in lons] for lat in lats]
@@ -216,24 +225,8 @@ variables:
 \t\tlongitude:standard_name = "longitude" ;
 \t\tlongitude:units = "degrees_east" ;
 \t\tlongitude:axis = "X" ;
-\tshort uo(time, depth, latitude, longitude) ;
-\t\tuo:standard_name = "eastward_sea_water_velocity" ;
-\t\tuo:long_name = "Eastward velocity" ;
-\t\tuo:units = "m s-1" ;
-\t\tuo:scale_factor = {SCALE} ;
-\t\tuo:add_offset = 0. ;
-\t\tuo:_FillValue = {FILL}s ;
-\t\tuo:_DeflateLevel = 5 ;
-\t\tuo:_Shuffle = "true" ;
-\tshort vo(time, depth, latitude, longitude) ;
-\t\tvo:standard_name = "northward_sea_water_velocity" ;
-\t\tvo:long_name = "Northward velocity" ;
-\t\tvo:units = "m s-1" ;
-\t\tvo:scale_factor = {SCALE} ;
-\t\tvo:add_offset = 0. ;
-\t\tvo:_FillValue = {FILL}s ;
-\t\tvo:_DeflateLevel = 5 ;
-\t\tvo:_Shuffle = "true" ;
+{velocity_cdl("uo", "eastward_sea_water_velocity", "Eastward velocity")}\
+{velocity_cdl("vo", "northward_sea_water_velocity", "Northward velocity")}\
 
 // global attributes:
 \t\t:Conventions = "CF-1.8" ;

@@ -3,13 +3,9 @@ include(GoogleTest)
 # One test file per module (test_<module>.cpp); all link into one binary so adding a test is adding a file.
 file(GLOB USVPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The S-57 tests write their charts with GDAL's S57 driver: built only when GDAL is in.
-if(NOT USVPLAN_HAVE_GDAL)
-  list(FILTER USVPLAN_TEST_SOURCES EXCLUDE REGEX ".*/test_ogr_.*\\.cpp$")
-endif()
+usvplan_sources_need(USVPLAN_HAVE_GDAL USVPLAN_TEST_SOURCES ".*/test_ogr_.*\\.cpp$")
 # The gpsd tests talk to gpsd through the libgps client: built only when libgps is in.
-if(NOT USVPLAN_HAVE_GPSD)
-  list(FILTER USVPLAN_TEST_SOURCES EXCLUDE REGEX ".*/test_live_gpsd.*\\.cpp$")
-endif()
+usvplan_sources_need(USVPLAN_HAVE_GPSD USVPLAN_TEST_SOURCES ".*/test_live_gpsd.*\\.cpp$")
 add_executable(usvplan_tests ${USVPLAN_TEST_SOURCES})
 target_link_libraries(usvplan_tests PRIVATE usvplan GTest::gtest_main usvplan_options)
 # The reader tests write their own Shapefiles with shapelib: libusvplan is shared and keeps its
