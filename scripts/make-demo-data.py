@@ -170,13 +170,33 @@ def axis(lo, hi, step):
     return [round(lo + i * step, 6) for i in range(n)]
 
 
-def velocity_cdl(var, standard_name, long_name):
-    """The CDL declaration of one current component: int16 packed by SCALE, land as FILL."""
-    attributes = [("standard_name", f'"{standard_name}"'), ("long_name", f'"{long_name}"'), ("units", '"m s-1"'),
-                  ("scale_factor", SCALE), ("add_offset", "0."), ("_FillValue", f"{FILL}s"), ("_DeflateLevel", 5),
-                  ("_Shuffle", '"true"')]
-    return f"\tshort {var}(time, depth, latitude, longitude) ;\n" + "".join(
-        f"\t\t{var}:{key} = {value} ;\n" for key, value in attributes)
+def velocity(standard_name, long_name):
+    """The attributes of one current component: int16 packed by SCALE, land as FILL."""
+    return [("standard_name", f'"{standard_name}"'), ("long_name", f'"{long_name}"'), ("units", '"m s-1"'),
+            ("scale_factor", SCALE), ("add_offset", "0."), ("_FillValue", f"{FILL}s"), ("_DeflateLevel", 5),
+            ("_Shuffle", '"true"')]
+
+
+# The CDL variables: declaration, then the attributes (name, CDL value), in the file's order.
+CDL_VARIABLES = [
+    ("double time(time)", [("standard_name", '"time"'), ("long_name", '"Time"'), ("units", '"hours since 2024-01-01"'),
+                           ("calendar", '"gregorian"'), ("axis", '"T"')]),
+    ("float depth(depth)", [("standard_name", '"depth"'), ("units", '"m"'), ("positive", '"down"'), ("axis", '"Z"')]),
+    ("float latitude(latitude)", [("standard_name", '"latitude"'), ("units", '"degrees_north"'), ("axis", '"Y"')]),
+    ("float longitude(longitude)", [("standard_name", '"longitude"'), ("units", '"degrees_east"'), ("axis", '"X"')]),
+    ("short uo(time, depth, latitude, longitude)", velocity("eastward_sea_water_velocity", "Eastward velocity")),
+    ("short vo(time, depth, latitude, longitude)", velocity("northward_sea_water_velocity", "Northward velocity")),
+]
+
+
+def cdl_variables():
+    """The variables: section's body, one declaration a line and its attributes indented under it."""
+    lines = []
+    for declaration, attributes in CDL_VARIABLES:
+        name = declaration.split()[1].split("(")[0]
+        lines.append(f"\t{declaration} ;\n")
+        lines.extend(f"\t\t{name}:{key} = {value} ;\n" for key, value in attributes)
+    return "".join(lines)
 
 
 def write_cdl(path, land_rings):
@@ -206,28 +226,7 @@ dimensions:
 \tlatitude = {len(lats)} ;
 \tlongitude = {len(lons)} ;
 variables:
-\tdouble time(time) ;
-\t\ttime:standard_name = "time" ;
-\t\ttime:long_name = "Time" ;
-\t\ttime:units = "hours since 2024-01-01" ;
-\t\ttime:calendar = "gregorian" ;
-\t\ttime:axis = "T" ;
-\tfloat depth(depth) ;
-\t\tdepth:standard_name = "depth" ;
-\t\tdepth:units = "m" ;
-\t\tdepth:positive = "down" ;
-\t\tdepth:axis = "Z" ;
-\tfloat latitude(latitude) ;
-\t\tlatitude:standard_name = "latitude" ;
-\t\tlatitude:units = "degrees_north" ;
-\t\tlatitude:axis = "Y" ;
-\tfloat longitude(longitude) ;
-\t\tlongitude:standard_name = "longitude" ;
-\t\tlongitude:units = "degrees_east" ;
-\t\tlongitude:axis = "X" ;
-{velocity_cdl("uo", "eastward_sea_water_velocity", "Eastward velocity")}\
-{velocity_cdl("vo", "northward_sea_water_velocity", "Northward velocity")}\
-
+{cdl_variables()}
 // global attributes:
 \t\t:Conventions = "CF-1.8" ;
 \t\t:title = "usvplan demo-coast: SYNTHETIC surface current, Great Belt (not a forecast)" ;
