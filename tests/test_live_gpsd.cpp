@@ -365,12 +365,26 @@ const OwnFix* timedFixIn(const std::vector<GpsdReport>& reports) {
   return nullptr;
 }
 
-TEST(LiveGpsd, OwnFixAndAisTargetsComeBackThroughARealGpsd) {
+// The tests against a real gpsd: each starts its own (tests/gpsd_fixture.hpp), and is skipped
+// where gpsd is not installed.
+class LiveGpsd : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!gpsd.available()) GTEST_SKIP() << gpsd.skipReason();
+    ASSERT_TRUE(gpsd.start()) << gpsd.log();
+  }
+
+  /// Polls `client` until it is connected (at most 5 s): the reports on the way.
+  static std::vector<GpsdReport> connect(GpsdClient& client) {
+    return pollUntil(client, [&](const auto&) { return client.connected(); }, 5s);
+  }
+
   usvplan::live_test::GpsdProcess gpsd;
-  if (!gpsd.available()) GTEST_SKIP() << gpsd.skipReason();
-  ASSERT_TRUE(gpsd.start()) << gpsd.log();
+};
+
+TEST_F(LiveGpsd, OwnFixAndAisTargetsComeBackThroughARealGpsd) {
   GpsdClient client(clientFor(gpsd));
-  auto reports = pollUntil(client, [&](const auto&) { return client.connected(); }, 5s);
+  auto reports = connect(client);
   ASSERT_TRUE(client.connected()) << describe(reports) << gpsd.log();
 
   const AisPositionA a1 = live_test::nordicStarPosition();
@@ -438,10 +452,7 @@ TEST(LiveGpsd, OwnFixAndAisTargetsComeBackThroughARealGpsd) {
   EXPECT_EQ(r24->beam, 4.0);
 }
 
-TEST(LiveGpsd, ReconnectsWithBackoffWhenGpsdGoesAndComesBack) {
-  usvplan::live_test::GpsdProcess gpsd;
-  if (!gpsd.available()) GTEST_SKIP() << gpsd.skipReason();
-  ASSERT_TRUE(gpsd.start()) << gpsd.log();
+TEST_F(LiveGpsd, ReconnectsWithBackoffWhenGpsdGoesAndComesBack) {
   GpsdClient client(clientFor(gpsd));
   const auto feed = [&] { sendOwnShip(gpsd, ownShipNow()); };
   auto reports = pollUntil(client, [](const auto& all) { return timedFixIn(all) != nullptr; }, 10s, feed);
@@ -481,7 +492,7 @@ TEST(LiveGpsd, ReconnectsWithBackoffWhenGpsdGoesAndComesBack) {
   EXPECT_EQ(client.nextBackoff(), 0.1);
 }
 
-TEST(LiveGpsd, NoGpsdThereIsRetriedAndNoPollWaitsLongerThanAsked) {
+TEST(LiveGpsdClient, NoGpsdThereIsRetriedAndNoPollWaitsLongerThanAsked) {
   const std::uint16_t nobody = usvplan::live_test::freeLoopbackPort(SOCK_STREAM);
   for (const std::string& host : {std::string("127.0.0.1"), std::string("192.0.2.1")}) {  // refused; TEST-NET-1, unanswered
     GpsdClientOptions o;
@@ -508,12 +519,9 @@ TEST(LiveGpsd, NoGpsdThereIsRetriedAndNoPollWaitsLongerThanAsked) {
   }
 }
 
-TEST(LiveGpsd, GarbageIntoGpsdDoesNotBreakTheClient) {
-  usvplan::live_test::GpsdProcess gpsd;
-  if (!gpsd.available()) GTEST_SKIP() << gpsd.skipReason();
-  ASSERT_TRUE(gpsd.start()) << gpsd.log();
+TEST_F(LiveGpsd, GarbageIntoGpsdDoesNotBreakTheClient) {
   GpsdClient client(clientFor(gpsd));
-  auto reports = pollUntil(client, [&](const auto&) { return client.connected(); }, 5s);
+  auto reports = connect(client);
   ASSERT_TRUE(client.connected()) << describe(reports);
 
   std::mt19937 rng(42);
@@ -544,12 +552,9 @@ TEST(LiveGpsd, GarbageIntoGpsdDoesNotBreakTheClient) {
     if (const auto* l = as<GpsdLink>(r)) ADD_FAILURE() << "the connection changed: " << l->message;
 }
 
-TEST(LiveGpsd, AQuietConnectionPollsForNoLongerThanAsked) {
-  usvplan::live_test::GpsdProcess gpsd;
-  if (!gpsd.available()) GTEST_SKIP() << gpsd.skipReason();
-  ASSERT_TRUE(gpsd.start()) << gpsd.log();
+TEST_F(LiveGpsd, AQuietConnectionPollsForNoLongerThanAsked) {
   GpsdClient client(clientFor(gpsd));
-  auto reports = pollUntil(client, [&](const auto&) { return client.connected(); }, 5s);
+  auto reports = connect(client);
   ASSERT_TRUE(client.connected()) << describe(reports);
   pollUntil(client, [](const auto&) { return false; }, 500ms);  // let gpsd's greeting pass
   for (int i = 0; i < 5; ++i) {
