@@ -99,28 +99,25 @@ UdpEndpoint parseUdpUrl(std::string_view text, std::string_view option, bool all
   return e;
 }
 
-UdpSender::UdpSender(const UdpEndpoint& to) : to_(to) {
-  const Resolved r = resolve(to, false);
-  address_ = r.address;
-  fd_ = openSocket(r.family);
-}
-
-UdpSender::~UdpSender() { closeFd(fd_); }
-UdpSender::UdpSender(UdpSender&& o) noexcept
-    : to_(std::move(o.to_)), fd_(std::exchange(o.fd_, -1)), address_(std::move(o.address_)) {}
-UdpSender& UdpSender::operator=(UdpSender&& o) noexcept {
+SocketFd::~SocketFd() { closeFd(fd_); }
+SocketFd::SocketFd(SocketFd&& o) noexcept : fd_(std::exchange(o.fd_, -1)) {}
+SocketFd& SocketFd::operator=(SocketFd&& o) noexcept {
   if (this != &o) {
     closeFd(fd_);
-    to_ = std::move(o.to_);
     fd_ = std::exchange(o.fd_, -1);
-    address_ = std::move(o.address_);
   }
   return *this;
 }
 
+UdpSender::UdpSender(const UdpEndpoint& to) : to_(to) {
+  const Resolved r = resolve(to, false);
+  address_ = r.address;
+  fd_ = SocketFd(openSocket(r.family));
+}
+
 bool UdpSender::send(std::string_view datagram) {
-  if (fd_ < 0) throw Error("udp: send on a closed sender");
-  const ssize_t n = ::sendto(fd_, datagram.data(), datagram.size(), MSG_NOSIGNAL,
+  if (fd_.get() < 0) throw Error("udp: send on a closed sender");
+  const ssize_t n = ::sendto(fd_.get(), datagram.data(), datagram.size(), MSG_NOSIGNAL,
                              reinterpret_cast<const sockaddr*>(address_.data()), static_cast<socklen_t>(address_.size()));
   if (n == static_cast<ssize_t>(datagram.size())) return true;
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == ENOBUFS || errno == ECONNREFUSED || errno == EINTR))
@@ -131,44 +128,30 @@ bool UdpSender::send(std::string_view datagram) {
 
 UdpReceiver::UdpReceiver(const UdpEndpoint& at) {
   const Resolved r = resolve(at, true);
-  fd_ = openSocket(r.family);
-  if (::bind(fd_, reinterpret_cast<const sockaddr*>(r.address.data()), static_cast<socklen_t>(r.address.size())) != 0) {
-    const int err = errno;
-    closeFd(fd_);
+  fd_ = SocketFd(openSocket(r.family));
+  if (::bind(fd_.get(), reinterpret_cast<const sockaddr*>(r.address.data()), static_cast<socklen_t>(r.address.size())) != 0) {
+    const int err = errno;  // fd_ closes the socket as the constructor throws
     throw Error(fmt::format("udp: bind {}: {}", at.url(), systemError(err)));
   }
   sockaddr_storage bound{};
   socklen_t len = sizeof bound;
-  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len) == 0)
+  if (::getsockname(fd_.get(), reinterpret_cast<sockaddr*>(&bound), &len) == 0)
     port_ = ntohs(bound.ss_family == AF_INET6 ? reinterpret_cast<sockaddr_in6*>(&bound)->sin6_port
                                               : reinterpret_cast<sockaddr_in*>(&bound)->sin_port);
 }
 
-UdpReceiver::~UdpReceiver() { closeFd(fd_); }
-UdpReceiver::UdpReceiver(UdpReceiver&& o) noexcept
-    : fd_(std::exchange(o.fd_, -1)), port_(o.port_), buffer_(std::move(o.buffer_)) {}
-UdpReceiver& UdpReceiver::operator=(UdpReceiver&& o) noexcept {
-  if (this != &o) {
-    closeFd(fd_);
-    fd_ = std::exchange(o.fd_, -1);
-    port_ = o.port_;
-    buffer_ = std::move(o.buffer_);
-  }
-  return *this;
-}
-
 std::optional<std::string> UdpReceiver::receive(std::chrono::milliseconds timeout) {
-  if (fd_ < 0) throw Error("udp: receive on a closed receiver");
+  if (fd_.get() < 0) throw Error("udp: receive on a closed receiver");
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   buffer_.resize(65536);  // the largest UDP datagram
   while (true) {
-    const ssize_t n = ::recv(fd_, buffer_.data(), buffer_.size(), 0);
+    const ssize_t n = ::recv(fd_.get(), buffer_.data(), buffer_.size(), 0);
     if (n >= 0) return std::string(buffer_.data(), static_cast<std::size_t>(n));
     if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR && errno != ECONNREFUSED)
       throw Error(fmt::format("udp: receive on port {}: {}", port_, systemError(errno)));
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return std::nullopt;
-    pollfd p{fd_, POLLIN, 0};
+    pollfd p{fd_.get(), POLLIN, 0};
     const int rc = ::poll(&p, 1, static_cast<int>(left.count()));
     if (rc < 0 && errno != EINTR) throw Error(fmt::format("udp: poll on port {}: {}", port_, systemError(errno)));
     if (rc == 0) return std::nullopt;

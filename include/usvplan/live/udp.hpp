@@ -28,15 +28,27 @@ struct UdpEndpoint {
 UdpEndpoint parseUdpUrl(std::string_view text, std::string_view option = "udp address", bool allow_port_zero = false,
                         bool scheme_optional = false);
 
+/// A socket's file descriptor, owned: closed with its owner, moved (leaving -1 behind), never
+/// copied. What makes the sender and the receiver movable and not copyable.
+class SocketFd {
+ public:
+  explicit SocketFd(int fd = -1) : fd_(fd) {}
+  ~SocketFd();
+  SocketFd(SocketFd&& other) noexcept;
+  SocketFd& operator=(SocketFd&& other) noexcept;
+  SocketFd(const SocketFd&) = delete;
+  SocketFd& operator=(const SocketFd&) = delete;
+
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
 /// Sends datagrams to one endpoint (resolved once, at construction).
 class UdpSender {
  public:
   explicit UdpSender(const UdpEndpoint& to);
-  ~UdpSender();
-  UdpSender(UdpSender&& other) noexcept;
-  UdpSender& operator=(UdpSender&& other) noexcept;
-  UdpSender(const UdpSender&) = delete;
-  UdpSender& operator=(const UdpSender&) = delete;
 
   /// Sends one datagram. false when the kernel dropped it (a full buffer: EAGAIN, ENOBUFS, or
   /// an ICMP refusal from an earlier send); throws usvplan::Error for any other failure (a
@@ -46,7 +58,7 @@ class UdpSender {
 
  private:
   UdpEndpoint to_;
-  int fd_{-1};
+  SocketFd fd_;
   std::string address_;  ///< the resolved sockaddr bytes
 };
 
@@ -55,11 +67,6 @@ class UdpReceiver {
  public:
   /// Binds `at` (host "0.0.0.0" or "::" for every interface; port 0 = a free port, see port()).
   explicit UdpReceiver(const UdpEndpoint& at);
-  ~UdpReceiver();
-  UdpReceiver(UdpReceiver&& other) noexcept;
-  UdpReceiver& operator=(UdpReceiver&& other) noexcept;
-  UdpReceiver(const UdpReceiver&) = delete;
-  UdpReceiver& operator=(const UdpReceiver&) = delete;
 
   /// The next datagram, waiting at most `timeout` (0 = only what has arrived); nullopt when none.
   std::optional<std::string> receive(std::chrono::milliseconds timeout = std::chrono::milliseconds{0});
@@ -67,7 +74,7 @@ class UdpReceiver {
   std::uint16_t port() const { return port_; }
 
  private:
-  int fd_{-1};
+  SocketFd fd_;
   std::uint16_t port_{0};
   std::vector<char> buffer_;  ///< kept between calls: no 64 kB allocation per datagram
 };
