@@ -11,7 +11,7 @@ struct NamedRun {
   const Scenario* scenario{nullptr};
   std::string global_planner{"coc-rrtstar"};
   std::string local_planner{"proposed"};
-  SimOptions options;
+  SimOptions options{};
 };
 
 inline SimResult simulate(const NamedRun& run) {

@@ -219,12 +219,19 @@ bool hasNote(const std::vector<std::string>& notes, const std::string& text) {
 
 // ---------------------------------------------------------------------------------------------
 
+/// The reader's options with Douglas–Peucker tolerance `m` (0: not simplified).
+CoastlineOptions simplifiedTo(double m) {
+  CoastlineOptions o;
+  o.tolerance = m;
+  return o;
+}
+
 TEST(CoastlineS57, BuildReportsGdal) { EXPECT_EQ(s57Support().rfind("GDAL ", 0), 0u) << s57Support(); }
 
 TEST(CoastlineS57, LandAreasProjectedAndClipped) {
   const fs::path chart = writeChart(scratch() / "oslo.000");
   const LocalProjection proj(kOslo);
-  const Coastline c = readCoastline(chart, kArea, proj, {.tolerance = 0});
+  const Coastline c = readCoastline(chart, kArea, proj, simplifiedTo(0));
   // The square, the two triangles and the clipped mainland; not the far island, point or line.
   ASSERT_EQ(c.land.size(), 4u);
   for (const Polygon& p : c.land) {
@@ -266,7 +273,7 @@ TEST(CoastlineS57, LandAreasProjectedAndClipped) {
 TEST(CoastlineS57, SimplifiedToTheTolerance) {
   const fs::path chart = writeChart(scratch() / "oslo.000");
   const LocalProjection proj(kOslo);
-  const Coastline c = readCoastline(chart, kArea, proj, {.tolerance = 25.0});
+  const Coastline c = readCoastline(chart, kArea, proj, simplifiedTo(25.0));
   ASSERT_EQ(c.land.size(), 4u);
   // The densified square (hundreds of vertices in metres) is back to about its four corners.
   const Polygon* square = landAt(c.land, proj, {10.600, 59.915});

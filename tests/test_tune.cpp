@@ -29,12 +29,25 @@ EncounterGenOptions smallGen() {
 }
 
 // Sanitizer builds run these ~25x slower: keep the planners' budgets small.
-EvalOptions quickEval(int jobs) { return {.iterations = 200, .seed = 7, .jobs = jobs}; }
+EvalOptions quickEval(int jobs) {
+  EvalOptions e;  // weights: the defaults
+  e.iterations = 200;
+  e.jobs = jobs;
+  e.seed = 7;
+  return e;
+}
 
 // A tiny tune of `params`: two small training scenarios, one held out.
 TuneOptions tinyTune(const std::string& params, std::uint64_t seed, int evaluations) {
-  return {.params = parseTuneParams(params), .train = 2, .test = 1, .seed = seed, .evaluations = evaluations,
-          .eval = quickEval(2), .gen = smallGen()};
+  TuneOptions o;
+  o.params = parseTuneParams(params);
+  o.train = 2;
+  o.test = 1;
+  o.seed = seed;
+  o.evaluations = evaluations;
+  o.gen = smallGen();
+  o.eval = quickEval(2);
+  return o;
 }
 
 }  // namespace

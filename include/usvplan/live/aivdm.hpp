@@ -29,13 +29,13 @@ struct AisPositionA {
   unsigned repeat{0};            ///< repeat indicator 0-3
   std::uint32_t mmsi{0};         ///< 30 bits
   unsigned nav_status{15};       ///< 0 under way using engine, 1 at anchor, 5 moored, … 15 not defined
-  std::optional<double> rot;     ///< rate of turn, degrees per minute, + = starboard; ±infinity = turning fast, no indicator
-  std::optional<double> sog;     ///< speed over ground, knots (sent in 1/10 knot)
+  std::optional<double> rot{};   ///< rate of turn, degrees per minute, + = starboard; ±infinity = turning fast, no indicator
+  std::optional<double> sog{};   ///< speed over ground, knots (sent in 1/10 knot)
   bool accuracy{false};          ///< position accuracy: true = better than 10 m (DGNSS)
-  std::optional<double> lat;     ///< degrees (sent in 1/10000 minute)
-  std::optional<double> lon;     ///< degrees
-  std::optional<double> cog;     ///< course over ground, degrees true (sent in 1/10 degree)
-  std::optional<double> heading; ///< true heading, degrees (sent whole)
+  std::optional<double> lat{};   ///< degrees (sent in 1/10000 minute)
+  std::optional<double> lon{};   ///< degrees
+  std::optional<double> cog{};   ///< course over ground, degrees true (sent in 1/10 degree)
+  std::optional<double> heading{}; ///< true heading, degrees (sent whole)
   unsigned second{60};           ///< UTC second of the report 0-59; 60 not available, 61-63 special
   unsigned maneuver{0};          ///< special manoeuvre indicator 0-2
   bool raim{false};
@@ -48,16 +48,16 @@ struct AisStaticVoyage {
   std::uint32_t mmsi{0};
   unsigned ais_version{0};       ///< 0 = ITU-R M.1371-1 compliant
   std::uint32_t imo{0};          ///< IMO number, 0 = not available
-  std::string callsign;          ///< up to 7 characters
-  std::string name;              ///< up to 20 characters
+  std::string callsign{};        ///< up to 7 characters
+  std::string name{};            ///< up to 20 characters
   unsigned ship_type{0};         ///< type of ship and cargo 0-255 (0 = not available)
   unsigned to_bow{0}, to_stern{0};            ///< m, 0-511 (511 = 511 m or more)
   unsigned to_port{0}, to_starboard{0};       ///< m, 0-63 (63 = 63 m or more)
   unsigned epfd{1};              ///< type of position fixing device: 1 GPS
   unsigned eta_month{0}, eta_day{0};          ///< 0 = not available
   unsigned eta_hour{24}, eta_minute{60};      ///< 24 / 60 = not available
-  std::optional<double> draught; ///< m (sent in 1/10 m, 0 = not available)
-  std::string destination;       ///< up to 20 characters
+  std::optional<double> draught{}; ///< m (sent in 1/10 m, 0 = not available)
+  std::string destination{};     ///< up to 20 characters
   bool dte{false};               ///< data terminal ready: false = available
 };
 
@@ -65,11 +65,11 @@ struct AisStaticVoyage {
 struct AisPositionB {
   unsigned repeat{0};
   std::uint32_t mmsi{0};
-  std::optional<double> sog;     ///< knots
+  std::optional<double> sog{};   ///< knots
   bool accuracy{false};
-  std::optional<double> lat, lon;  ///< degrees
-  std::optional<double> cog;     ///< degrees true
-  std::optional<double> heading; ///< degrees true
+  std::optional<double> lat{}, lon{};  ///< degrees
+  std::optional<double> cog{};   ///< degrees true
+  std::optional<double> heading{}; ///< degrees true
   unsigned second{60};
   bool cs_unit{true};            ///< true = class B "CS" (carrier sense) unit
   bool display{false}, dsc{false}, band{true}, msg22{true}, assigned{false}, raim{false};
@@ -80,14 +80,14 @@ struct AisPositionB {
 struct AisStaticB {
   unsigned repeat{0};
   std::uint32_t mmsi{0};
-  std::string name;              ///< part A, up to 20 characters
+  std::string name{};            ///< part A, up to 20 characters
   unsigned ship_type{0};         ///< part B
-  std::string vendor_id;         ///< part B, manufacturer's ID, up to 3 characters
+  std::string vendor_id{};       ///< part B, manufacturer's ID, up to 3 characters
   unsigned model{0};             ///< part B, unit model code 0-15
   std::uint32_t serial{0};       ///< part B, serial number, 20 bits
-  std::string callsign;          ///< part B, up to 7 characters
+  std::string callsign{};        ///< part B, up to 7 characters
   unsigned to_bow{0}, to_stern{0}, to_port{0}, to_starboard{0};  ///< part B, m
-  std::optional<std::uint32_t> mothership_mmsi;  ///< part B of an auxiliary craft (MMSI 98xxxxxxx): replaces the dimensions
+  std::optional<std::uint32_t> mothership_mmsi{};  ///< part B of an auxiliary craft (MMSI 98xxxxxxx): replaces the dimensions
 };
 
 struct AivdmOptions {
