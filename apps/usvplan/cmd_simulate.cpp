@@ -135,21 +135,21 @@ Runner registerSimulate(CLI::App& app) {
   addScenarioArgument(*sub, opts->scenario);
   addGlobalPlannerOption(*sub, "--global", opts->global);
   sub->add_option("--local", opts->local,
-                  "local planner: " + joinNames(localPlannerNames()) + ", or one the scenario defines (local_planners:)")
+                  "Local planner: " + joinNames(localPlannerNames()) + ", or one the scenario defines (local_planners:)")
       ->capture_default_str();
   addSeedOption(*sub, opts->seed);
   addIterationsOption(*sub, opts->iterations);
   addStartGoalOptions(*sub, opts->start, opts->goal);
-  sub->add_option("--json", opts->json, "write the result as JSON to F (- for stdout)");
+  sub->add_option("--json", opts->json, "Write the result as JSON to F (- for stdout)");
   sub->add_flag("--no-timings", opts->no_timings,
-                "leave the CPU-time fields out of the JSON: the same seed then gives byte-identical output");
-  sub->add_option("--csv", opts->csv, "write the trajectory t,x,y,heading,u,r as CSV to F (- for stdout)");
-  sub->add_option("--svg", opts->svg, "draw the run as SVG");
-  sub->add_option("--png", opts->png, "draw the run as PNG");
-  sub->add_option("--html", opts->html, "write a self-contained HTML replay");
+                "Leave the CPU-time fields out of the JSON: the same seed then gives byte-identical output");
+  sub->add_option("--csv", opts->csv, "Write the trajectory t,x,y,heading,u,r as CSV to F (- for stdout)");
+  sub->add_option("--svg", opts->svg, "Draw the run as SVG");
+  sub->add_option("--png", opts->png, "Draw the run as PNG");
+  sub->add_option("--html", opts->html, "Write a self-contained HTML replay");
   CLI::Option* export_file = sub->add_option(
       "--export", opts->export_file,
-      "write the first global plan as a route and the sailed track in degrees to F, the format by extension: .gpx "
+      "Write the first global plan as a route and the sailed track in degrees to F, the format by extension: .gpx "
       ".kml .geojson .plan (QGroundControl) .waypoints (Mission Planner); needs the scenario's origin "
       "(docs/routes.md)");
   sub->add_option("--export-start", opts->export_start,
