@@ -321,9 +321,7 @@ TEST(CoastlineS57, LayerWithoutPolygonsIsRefused) {
             std::string::npos)
       << e;
   // Another area class reads like LNDARE: here the coverage, clipped to the bounds.
-  o.layer = "M_COVR";
-  o.tolerance = 0;
-  const Coastline cov = readCoastline(chart, kArea, LocalProjection(kOslo), o);
+  const Coastline cov = readCoastline(chart, kArea, LocalProjection(kOslo), {.tolerance = 0, .layer = "M_COVR"});
   ASSERT_EQ(cov.land.size(), 1u);
   EXPECT_NEAR(polygonArea(cov.land[0]), 8000.0 * 8000.0, 1.0);
 }
