@@ -170,6 +170,35 @@ def axis(lo, hi, step):
     return [round(lo + i * step, 6) for i in range(n)]
 
 
+def velocity(standard_name, long_name):
+    """The attributes of one current component: int16 packed by SCALE, land as FILL."""
+    return [("standard_name", f'"{standard_name}"'), ("long_name", f'"{long_name}"'), ("units", '"m s-1"'),
+            ("scale_factor", SCALE), ("add_offset", "0."), ("_FillValue", f"{FILL}s"), ("_DeflateLevel", 5),
+            ("_Shuffle", '"true"')]
+
+
+# The CDL variables: declaration, then the attributes (name, CDL value), in the file's order.
+CDL_VARIABLES = [
+    ("double time(time)", [("standard_name", '"time"'), ("long_name", '"Time"'), ("units", '"hours since 2024-01-01"'),
+                           ("calendar", '"gregorian"'), ("axis", '"T"')]),
+    ("float depth(depth)", [("standard_name", '"depth"'), ("units", '"m"'), ("positive", '"down"'), ("axis", '"Z"')]),
+    ("float latitude(latitude)", [("standard_name", '"latitude"'), ("units", '"degrees_north"'), ("axis", '"Y"')]),
+    ("float longitude(longitude)", [("standard_name", '"longitude"'), ("units", '"degrees_east"'), ("axis", '"X"')]),
+    ("short uo(time, depth, latitude, longitude)", velocity("eastward_sea_water_velocity", "Eastward velocity")),
+    ("short vo(time, depth, latitude, longitude)", velocity("northward_sea_water_velocity", "Northward velocity")),
+]
+
+
+def cdl_variables():
+    """The variables: section's body, one declaration a line and its attributes indented under it."""
+    lines = []
+    for declaration, attributes in CDL_VARIABLES:
+        name = declaration.split()[1].split("(")[0]
+        lines.append(f"\t{declaration} ;\n")
+        lines.extend(f"\t\t{name}:{key} = {value} ;\n" for key, value in attributes)
+    return "".join(lines)
+
+
 def write_cdl(path, land_rings):
     lons, lats = axis(*GRID_LON), axis(*GRID_LAT)
     land = [[any(inside(r, lon, lat) for r in land_rings) for lon in lons] for lat in lats]
@@ -197,44 +226,7 @@ dimensions:
 \tlatitude = {len(lats)} ;
 \tlongitude = {len(lons)} ;
 variables:
-\tdouble time(time) ;
-\t\ttime:standard_name = "time" ;
-\t\ttime:long_name = "Time" ;
-\t\ttime:units = "hours since 2024-01-01" ;
-\t\ttime:calendar = "gregorian" ;
-\t\ttime:axis = "T" ;
-\tfloat depth(depth) ;
-\t\tdepth:standard_name = "depth" ;
-\t\tdepth:units = "m" ;
-\t\tdepth:positive = "down" ;
-\t\tdepth:axis = "Z" ;
-\tfloat latitude(latitude) ;
-\t\tlatitude:standard_name = "latitude" ;
-\t\tlatitude:units = "degrees_north" ;
-\t\tlatitude:axis = "Y" ;
-\tfloat longitude(longitude) ;
-\t\tlongitude:standard_name = "longitude" ;
-\t\tlongitude:units = "degrees_east" ;
-\t\tlongitude:axis = "X" ;
-\tshort uo(time, depth, latitude, longitude) ;
-\t\tuo:standard_name = "eastward_sea_water_velocity" ;
-\t\tuo:long_name = "Eastward velocity" ;
-\t\tuo:units = "m s-1" ;
-\t\tuo:scale_factor = {SCALE} ;
-\t\tuo:add_offset = 0. ;
-\t\tuo:_FillValue = {FILL}s ;
-\t\tuo:_DeflateLevel = 5 ;
-\t\tuo:_Shuffle = "true" ;
-\tshort vo(time, depth, latitude, longitude) ;
-\t\tvo:standard_name = "northward_sea_water_velocity" ;
-\t\tvo:long_name = "Northward velocity" ;
-\t\tvo:units = "m s-1" ;
-\t\tvo:scale_factor = {SCALE} ;
-\t\tvo:add_offset = 0. ;
-\t\tvo:_FillValue = {FILL}s ;
-\t\tvo:_DeflateLevel = 5 ;
-\t\tvo:_Shuffle = "true" ;
-
+{cdl_variables()}
 // global attributes:
 \t\t:Conventions = "CF-1.8" ;
 \t\t:title = "usvplan demo-coast: SYNTHETIC surface current, Great Belt (not a forecast)" ;

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 using namespace usvplan;
 using nlohmann::json;
 
-const fs::path kScenes = fs::path(USVPLAN_SOURCE_DIR) / "scenarios";
+using usvplan::cli_test::kScenes;
 
 std::string header(double side) {
   return "format: 1\nbounds: [[0, 0], [" + std::to_string(side) + ", " + std::to_string(side) +
@@ -175,11 +175,8 @@ TEST(Limits, TenThousandShipsAreRefusedBySimulateWithAClearMessage) {
             std::to_string(100 + (i / 100) * 18) + "], velocity: [1, 0]}\n";
   const Scenario s = loadScenarioFromString(yaml, ".", "ships.yaml");
   ASSERT_EQ(s.ships.size(), 10000u);
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "astar";
-  req.local_planner = "dwa";
-  const std::string why = refusal([&] { test_support::simulate(req); });
+  const std::string why =
+      refusal([&] { test_support::simulate({.scenario = &s, .global_planner = "astar", .local_planner = "dwa"}); });
   EXPECT_NE(why.find("ships: 10000 ships over 6000 control steps"), std::string::npos) << why;
   EXPECT_NE(why.find("at most"), std::string::npos) << why;
 }
@@ -187,11 +184,8 @@ TEST(Limits, TenThousandShipsAreRefusedBySimulateWithAClearMessage) {
 TEST(Limits, OverlongSimulationIsRefused) {
   const Scenario s = loadScenarioFromString(header(500) + "planner: {sim_time_limit: 1000000, control_rate: 1000}\n", ".",
                                             "long.yaml");
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "astar";
-  req.local_planner = "none";
-  const std::string why = refusal([&] { test_support::simulate(req); });
+  const std::string why =
+      refusal([&] { test_support::simulate({.scenario = &s, .global_planner = "astar", .local_planner = "none"}); });
   EXPECT_NE(why.find("planner.sim_time_limit"), std::string::npos) << why;
   EXPECT_NE(why.find("control steps"), std::string::npos) << why;
 }
@@ -237,13 +231,20 @@ void dropTimings(json& j) {
   }
 }
 
+/// Runs `args --no-timings` twice: the first run, once both printed the same bytes and neither a
+/// CPU-time field.
+CliRun untimedTwice(const std::string& args) {
+  const CliRun a = cli(args + " --no-timings"), b = cli(args + " --no-timings");
+  EXPECT_EQ(a.out, b.out) << args;
+  EXPECT_EQ(a.out.find("compute_time"), std::string::npos) << args;
+  return a;
+}
+
 TEST(Determinism, PlanJsonIsByteIdenticalForTheSameSeed) {
   const std::string args = "plan '" + (kScenes / "scene1-currents.yaml").string() +
                            "' --planner coc-rrtstar,rrtstar,rrt --seed 3 --iterations 600 --json -";
-  const CliRun a = cli(args + " --no-timings"), b = cli(args + " --no-timings");
+  const CliRun a = untimedTwice(args);
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_EQ(a.out, b.out);
-  EXPECT_EQ(a.out.find("compute_time"), std::string::npos);
   // With timings, the same once they are removed.
   const CliRun c = cli(args), d = cli(args);
   json jc = json::parse(c.out), jd = json::parse(d.out);
@@ -261,10 +262,8 @@ TEST(Determinism, PlanJsonIsByteIdenticalForTheSameSeed) {
 TEST(Determinism, SimulateJsonIsByteIdenticalForTheSameSeed) {
   const std::string args = "simulate '" + (kScenes / "scene2-ships.yaml").string() +
                            "' --global rrtstar --local proposed --seed 2 --iterations 500 --json -";
-  const CliRun a = cli(args + " --no-timings"), b = cli(args + " --no-timings");
+  const CliRun a = untimedTwice(args);
   ASSERT_EQ(a.code, 0) << a.err;
-  EXPECT_EQ(a.out, b.out);
-  EXPECT_EQ(a.out.find("compute_time"), std::string::npos);
   const CliRun c = cli(args);
   json jc = json::parse(c.out);
   EXPECT_TRUE(jc.contains("global_compute_time"));
