@@ -41,6 +41,9 @@ PACKAGES=(
   gpsd gpsd-clients
   # SVG well-formedness check in tests/test_plot.cpp (optional there: it has its own check too)
   libxml2-utils
+  # GNU parallel: the encounter benchmark's shards as separate processes, here or over ssh
+  # (scripts/encounters-parallel.sh and its test part scripts/test-parts/encounters-parallel.sh)
+  parallel
 )
 
 missing=()

@@ -1,11 +1,16 @@
 // usvplan bench [--table 4|5|6|7|8|all] [--runs N] [--out DIR] [--planners a,b,...] [--shard i/n]
 //               [--iterations N] [--scenes DIR]
-// usvplan bench --merge FILE.jsonl... [--out DIR]
+// usvplan bench --encounters [--set imazu|random|all] [--count N] [--seed S]
+//               [--sensing perfect|realistic|both] [--model kinematic|3dof|both] [--local a,b,...]
+//               [--global NAME] [--safety-domain M] [--shard i/n] [--out DIR] [--emit DIR] [--scenes DIR]
+// usvplan bench --merge FILE.jsonl|DIR... [--out DIR]
 // Reproduces the paper's Tables 4-8 (bench/tables.hpp): prints each table with the paper's own
 // figures beside ours, and with --out writes DIR/tableN.{txt,csv,jsonl} (one JSON record per
 // run). --shard i/n runs every n-th job and writes DIR/tableN.shard-i-of-n.*; --merge prints the
-// tables of JSON Lines files (e.g. the shards') as one run would have. A progress bar goes to
-// stderr when it is a terminal.
+// tables of JSON Lines files (e.g. the shards') as one run would have; a folder stands for its
+// *.shard-*-of-*.jsonl files. --encounters runs the encounter benchmark instead
+// (bench/encounters.hpp, docs/encounters.md): DIR/encounters.{jsonl,md,csv,png}, sharded and
+// merged the same way. A progress bar goes to stderr when it is a terminal.
 #include <unistd.h>
 
 #include <filesystem>
@@ -15,15 +20,19 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "usvplan/bench/encounters.hpp"
 #include "usvplan/bench/tables.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/timer.hpp"
+#include "usvplan/study/encounters.hpp"
+#include "usvplan/study/imazu.hpp"
 
 namespace usvplan::cli {
 namespace {
@@ -39,7 +48,23 @@ struct BenchOptions {
   std::optional<std::uint64_t> iterations;
   std::string scenes;
   std::vector<std::string> merge;
+  // --encounters
+  bool encounters{false};
+  std::string set{"imazu"};
+  int count{1000};
+  std::uint64_t seed{1};
+  std::string sensing{"perfect"};
+  std::string model{"kinematic"};
+  std::string local{"proposed"};
+  std::string global{"astar"};
+  double safety_domain{50};
+  std::string emit;
 };
+
+/// Options that belong to one mode only; given in the other they would be ignored silently.
+const std::vector<std::string> kTableOnly = {"--table", "--runs", "--planners", "--iterations"};
+const std::vector<std::string> kEncounterOnly = {"--set",   "--count",  "--seed",          "--sensing",
+                                                 "--model", "--local", "--global", "--safety-domain", "--emit"};
 
 std::vector<int> parseTables(const std::string& text) {
   if (text == "all") return bench::tableNumbers();
@@ -104,12 +129,60 @@ class ProgressBar {
   bool drawn_{false};
 };
 
+/// A merge argument: a JSON Lines file, or a folder standing for its shard files.
+std::vector<fs::path> mergeFiles(const std::vector<std::string>& args) {
+  std::vector<fs::path> files;
+  for (const std::string& a : args) {
+    if (!fs::is_directory(a)) {
+      files.emplace_back(a);
+      continue;
+    }
+    std::vector<fs::path> shards;
+    for (const auto& e : fs::directory_iterator(a)) {
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && name.find(".shard-") != std::string::npos && name.ends_with(".jsonl"))
+        shards.push_back(e.path());
+    }
+    if (shards.empty()) throw InputError(a, "--merge", "the folder holds no *.shard-*-of-*.jsonl files");
+    std::sort(shards.begin(), shards.end());
+    files.insert(files.end(), shards.begin(), shards.end());
+  }
+  return files;
+}
+
+void writeEncounterOutputs(const fs::path& dir, const std::string& suffix, const std::vector<bench::EncounterRun>& runs,
+                           const std::string& markdown) {
+  const std::string stem = "encounters" + suffix;
+  writeFile(dir / (stem + ".jsonl"), bench::encounterJsonLines(runs));
+  writeFile(dir / (stem + ".md"), markdown);
+  writeFile(dir / (stem + ".csv"), bench::encounterCsv(runs));
+  bench::drawEncounterPicture(runs, (dir / (stem + ".png")).string());
+}
+
 int runMerge(const BenchOptions& o) {
   std::vector<bench::RunRecord> records;
-  for (const std::string& file : o.merge) {
-    auto part = bench::readJsonLines(file);
-    records.insert(records.end(), part.begin(), part.end());
+  std::vector<bench::EncounterRun> encounter_runs;
+  for (const fs::path& file : mergeFiles(o.merge)) {
+    // Each line is one record: the paper's tables' or the encounter benchmark's.
+    std::ifstream in(file);
+    if (!in) throw InputError(file.string(), "", "cannot open");
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      const std::string where = fmt::format("{}:{}", file.string(), n);
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(where, "", std::string("not JSON: ") + e.what());
+      }
+      if (bench::isEncounterRecord(j))
+        encounter_runs.push_back(bench::encounterRunFromJson(j, where));
+      else
+        records.push_back(bench::recordFromJson(j, where));
+    }
   }
+  if (records.empty() && encounter_runs.empty()) throw InputError("", "--merge", "the files hold no records");
   // The same job in two files (a shard merged twice) would count twice: refuse it.
   std::map<std::pair<int, std::size_t>, std::string> seen;
   for (const bench::RunRecord& r : records) {
@@ -127,12 +200,89 @@ int runMerge(const BenchOptions& o) {
     std::cout << text << '\n';
     if (dir) writeOutputs(*dir, table, "", text, mine);
   }
-  if (records.empty()) throw InputError("", "--merge", "the files hold no records");
+  if (!encounter_runs.empty()) {
+    const auto merged = bench::mergeEncounterRuns(std::move(encounter_runs));
+    const std::string markdown = bench::encounterMarkdown(merged);
+    std::cout << markdown;
+    if (dir) writeEncounterOutputs(*dir, "", merged, markdown);
+  }
   return 0;
 }
 
-int runBench(const BenchOptions& o) {
-  if (!o.merge.empty()) return runMerge(o);
+/// "both" or a comma list of the known values.
+std::vector<std::string> variants(const std::string& text, const std::vector<std::string>& known) {
+  if (text == "both" || text == "all") return known;
+  return splitList(text);
+}
+
+/// --emit DIR: the set's scenario files, as the benchmark runs them.
+int emitScenarios(const BenchOptions& o, const bench::EncounterBenchOptions& options) {
+  const fs::path dir = outputDir(o.emit);
+  std::size_t written = 0;
+  if (options.set == "imazu" || options.set == "all")
+    for (int n = 1; n <= study::kImazuProblems; ++n, ++written)
+      writeFile(dir / (study::imazuName(n) + ".yaml"), study::encounterYaml(study::imazuProblem(n)));
+  if (options.set == "random" || options.set == "all")
+    for (int i = 0; i < options.count; ++i, ++written) {
+      const study::EncounterDesign d = study::randomEncounter(options.seed, static_cast<std::uint64_t>(i));
+      writeFile(dir / (d.name + ".yaml"), study::encounterYaml(d));
+    }
+  std::cout << fmt::format("wrote {} scenario file(s) to {}\n", written, dir.string());
+  return 0;
+}
+
+int runEncounters(const BenchOptions& o) {
+  bench::EncounterBenchOptions options;
+  options.set = o.set;
+  options.count = o.count;
+  options.seed = o.seed;
+  options.sensing = variants(o.sensing, bench::sensingVariants());
+  options.models = variants(o.model, bench::modelVariants());
+  options.locals = splitList(o.local);
+  options.global = o.global;
+  options.safety_domain = o.safety_domain;
+  options.shard = bench::parseShard(o.shard);
+  bench::checkEncounterOptions(options);
+  if (!o.emit.empty()) return emitScenarios(o, options);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  options.imazu_dir = bench::findScenesDir(o.scenes.empty() ? std::nullopt : std::optional<fs::path>(o.scenes), exe) / "imazu";
+  std::optional<fs::path> dir;
+  if (!o.out.empty()) dir = outputDir(o.out);
+  ProgressBar bar("encounters");
+  options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  const Stopwatch watch;
+  const auto runs = bench::runEncounterBench(options);
+  const double wall = watch.wall();
+  const std::string markdown = bench::encounterMarkdown(runs);
+  std::cout << markdown;
+  std::cout << fmt::format("\nencounters: {} runs in {:.2f} s wall{}\n", runs.size(), wall,
+                           options.shard.count > 1 ? fmt::format(" (shard {})", o.shard) : "");
+  const std::string suffix =
+      options.shard.count > 1 ? fmt::format(".shard-{}-of-{}", options.shard.index, options.shard.count) : "";
+  if (dir) writeEncounterOutputs(*dir, suffix, runs, markdown);
+  return 0;
+}
+
+int runBench(const BenchOptions& o, const CLI::App& sub) {
+  const auto given = [&](const std::vector<std::string>& names) {
+    for (const std::string& n : names)
+      if (sub.count(n) > 0) return n;
+    return std::string();
+  };
+  if (!o.merge.empty()) {
+    // --encounters may stay on the line (the records say which benchmark they are); the run's
+    // own settings may not: the records say how they ran.
+    if (const std::string n = given(kEncounterOnly); !n.empty())
+      throw InputError("", n, "does not apply to --merge (the records say how they ran)");
+    return runMerge(o);
+  }
+  if (o.encounters) {
+    if (const std::string n = given(kTableOnly); !n.empty())
+      throw InputError("", n, "belongs to the paper's tables, not to --encounters");
+    return runEncounters(o);
+  }
+  if (const std::string n = given(kEncounterOnly); !n.empty()) throw InputError("", n, "needs --encounters");
   bench::TableOptions options;
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -189,9 +339,23 @@ Runner registerBench(CLI::App& app) {
   sub->add_option("--shard", opt->shard, "Run only jobs i, i+n, i+2n, ... (0-based i/n); merge with --merge");
   sub->add_option("--iterations", opt->iterations, "Iteration budget of the sampling planners (default: theirs)");
   sub->add_option("--scenes", opt->scenes, "Folder with scene1-currents.yaml etc. (default: found near the program)");
-  sub->add_option("--merge", opt->merge, "Print (and with --out write) the tables of these JSON Lines files")
+  sub->add_option("--merge", opt->merge,
+                  "Print (and with --out write) the tables of these JSON Lines files (a folder: its shard files)")
       ->expected(1, -1);
-  return [opt]() { return runBench(*opt); };
+  sub->add_flag("--encounters", opt->encounters,
+                "Run the encounter benchmark instead of the tables: Imazu problems and random encounters "
+                "(docs/encounters.md)");
+  sub->add_option("--set", opt->set, "Encounters: imazu (the 22 problems), random or all")->capture_default_str();
+  sub->add_option("--count", opt->count, "Encounters: how many random encounters")->capture_default_str();
+  sub->add_option("--seed", opt->seed, "Encounters: seed of the random encounters")->capture_default_str();
+  sub->add_option("--sensing", opt->sensing, "Encounters: perfect, realistic or both")->capture_default_str();
+  sub->add_option("--model", opt->model, "Encounters: kinematic, 3dof or both")->capture_default_str();
+  sub->add_option("--local", opt->local, "Encounters: comma-separated local planners")->capture_default_str();
+  sub->add_option("--global", opt->global, "Encounters: the (deterministic) global planner")->capture_default_str();
+  sub->add_option("--safety-domain", opt->safety_domain, "Encounters: a pass closer than this (m, hull to hull) is a near miss")
+      ->capture_default_str();
+  sub->add_option("--emit", opt->emit, "Encounters: write the set's scenario files to DIR instead of running");
+  return [opt, sub]() { return runBench(*opt, *sub); };
 }
 
 }  // namespace usvplan::cli

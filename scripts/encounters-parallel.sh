@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The encounter benchmark as separate processes through GNU parallel, then one merge
+# (docs/encounters.md, "Many processes, many machines"):
+#
+#   scripts/encounters-parallel.sh [-n SHARDS] [-j JOBS] [-c CLI] OUT_DIR [BENCH OPTIONS...]
+#
+# runs `usvplan bench --encounters BENCH_OPTIONS --shard i/SHARDS --out OUT_DIR/shards` for
+# i = 0 .. SHARDS-1, JOBS at a time (default: one per CPU), then
+# `usvplan bench --merge OUT_DIR/shards --out OUT_DIR`, which writes OUT_DIR/encounters.{jsonl,
+# md,csv,png}: byte for byte what one process would write. Extra options for parallel itself
+# (e.g. --sshloginfile FILE for many machines; see the docs) go in $ENCOUNTERS_PARALLEL_OPTS.
+# Example: scripts/encounters-parallel.sh -n 8 out/enc --set random --count 1000 --local proposed
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+shards=4 jobs="" cli="$root/build/usvplan"
+usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+while getopts "n:j:c:h" flag; do
+  case $flag in
+    n) shards=$OPTARG ;;
+    j) jobs=$OPTARG ;;
+    c) cli=$OPTARG ;;
+    *) usage ;;
+  esac
+done
+shift $((OPTIND - 1))
+[ $# -ge 1 ] || usage
+out=$1
+shift
+[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "encounters-parallel: -n needs a positive whole number, got '$shards'" >&2; exit 2; }
+[ -x "$cli" ] || { echo "encounters-parallel: $cli is not an executable (pass -c CLI)" >&2; exit 2; }
+command -v parallel > /dev/null || { echo "encounters-parallel: GNU parallel not found (scripts/install-deps.sh)" >&2; exit 2; }
+
+mkdir -p "$out/shards"
+rm -f "$out"/shards/encounters.shard-*-of-*.*  # a shard of an earlier run would be merged too
+# shellcheck disable=SC2086
+seq 0 $((shards - 1)) | parallel --will-cite --halt now,fail=1 -j "${jobs:-100%}" --joblog "$out/shards/joblog" \
+  ${ENCOUNTERS_PARALLEL_OPTS:-} -q \
+  "$cli" bench --encounters "$@" --shard "{}/$shards" --out "$out/shards" > "$out/shards/parallel.log"
+"$cli" bench --merge "$out/shards" --out "$out" > "$out/merge.log"
+echo "encounters-parallel: $shards shards merged into $out/encounters.{jsonl,md,csv,png}"
