@@ -191,8 +191,12 @@ TEST(Encounters, RandomEncountersCoverTheGeometriesTheyClaim) {
       if (ds.designed == EncounterType::CrossingStandOn)
         stand_on_min = std::min(stand_on_min, course), stand_on_max = std::max(stand_on_max, course);
       const double speed = at0.velocity.norm();
-      if (ds.designed == EncounterType::Overtaking) EXPECT_LE(speed, 0.7 * s.vessel.speed + 1e-3);
-      if (ds.designed == EncounterType::Overtaken) EXPECT_GE(speed, 1.3 * s.vessel.speed - 1e-3);
+      if (ds.designed == EncounterType::Overtaking) {
+        EXPECT_LE(speed, 0.7 * s.vessel.speed + 1e-3);
+      }
+      if (ds.designed == EncounterType::Overtaken) {
+        EXPECT_GE(speed, 1.3 * s.vessel.speed - 1e-3);
+      }
     }
   }
   // 1-4 ships, equally likely; five situations, equally likely; a fifth of the ships radar only.
@@ -388,16 +392,46 @@ TEST_F(EncounterBench, SummaryCountsMatchTheRecords) {
   EXPECT_NE(md.find(fmt::format("## Failed verdicts ({})", failed)), std::string::npos);
 }
 
+TEST_F(EncounterBench, MarkdownHasOneVerdictRowPerImazuProblem) {
+  // One row per problem, one cell per variant, one mark per ship: what the judge latched and
+  // whether it was compliant, so the row can be read against the failed verdicts below it.
+  const std::string md = bench::encounterMarkdown(single());
+  const auto table = md.find("## Imazu verdicts per problem");
+  ASSERT_NE(table, std::string::npos);
+  EXPECT_LT(table, md.find("## Failed verdicts"));
+  EXPECT_NE(md.find("| problem | none / perfect / kinematic | none / perfect / 3dof |"), std::string::npos);
+  for (const EncounterRun& r : single()) {
+    if (r.set != "imazu" || r.model != "kinematic") continue;
+    const auto row = md.find("\n| " + r.name + " |");
+    ASSERT_NE(row, std::string::npos) << r.name;
+    const std::string line = md.substr(row + 1, md.find('\n', row + 1) - row - 1);
+    std::size_t marks = 0;
+    for (const char* mark : {"✓", "✗"})
+      for (auto at = line.find(mark); at != std::string::npos; at = line.find(mark, at + 1)) ++marks;
+    std::size_t expected = 0;  // two variants; a collision is two crosses
+    for (const EncounterRun& o : single())
+      if (o.set == "imazu" && o.encounter == r.encounter)
+        for (const bench::ShipVerdict& s : o.ships) expected += s.collided ? 2 : 1;
+    EXPECT_EQ(marks, expected) << line;
+  }
+  // Random encounters are listed only by their failures, not row by row.
+  EXPECT_EQ(md.find("\n| random-3-000000 |"), std::string::npos);
+}
+
 TEST_F(EncounterBench, RecordsHoldTheRunsFigures) {
   for (const EncounterRun& r : single()) {
     SCOPED_TRACE(r.name + " " + r.model);
     EXPECT_DOUBLE_EQ(r.straight_time, 199.0);  // 2000 m less the goal's 10 m tolerance, at 10 m/s
-    if (r.reached_goal) EXPECT_NEAR(r.time_lost, r.sailing_time - 199.0, 1e-9);
+    if (r.reached_goal) {
+      EXPECT_NEAR(r.time_lost, r.sailing_time - 199.0, 1e-9);
+    }
     EXPECT_GE(r.route_deviation, 0.0);
     EXPECT_FALSE(r.ships.empty());
     for (const bench::ShipVerdict& s : r.ships) {
       EXPECT_EQ(s.rule, bench::ruleOf(s.type));
-      if (s.collided) EXPECT_LE(s.gap, 1e-6);
+      if (s.collided) {
+        EXPECT_LE(s.gap, 1e-6);
+      }
     }
   }
 }

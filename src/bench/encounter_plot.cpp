@@ -92,7 +92,9 @@ void rulePanel(Canvas& c, const Panel& p, const std::vector<VariantSummary>& sum
       }
       const double f = static_cast<double>(ok) / static_cast<double>(judged);
       c.rectPx({x + 2, py(f), bar - 4, f * p.h}, palette::pathColour(i).withAlpha(0.85), std::nullopt);
-      c.text({x + bar / 2, py(f) - 6}, fmt::format("{}/{}", ok, judged),
+      // Inside the bar near the top, where above it the label would cross the frame and title.
+      const double label_y = f > 0.92 ? py(f) + font * 1.0 : py(f) - 6;
+      c.text({x + bar / 2, label_y}, fmt::format("{}/{}", ok, judged),
              TextStyle{std::max(12.0, font * 0.75), palette::kText, false, Align::Centre, true});
     }
     c.text({p.x + group * (static_cast<double>(r) + 0.5), p.y + p.h + font * 1.4}, rules[r].second,

@@ -76,6 +76,63 @@ std::string setLabel(const std::vector<EncounterRun>& runs) {
   return s;
 }
 
+/// One letter per judged type, for the per-problem table.
+std::string typeLetter(const std::string& type) {
+  if (type == "head-on") return "H";
+  if (type == "crossing-give-way") return "G";
+  if (type == "crossing-stand-on") return "S";
+  if (type == "overtaking") return "O";
+  if (type == "overtaken") return "T";
+  return "–";
+}
+
+/// The Imazu problems one row each, a column per variant: the lead reads which problem fails
+/// under which rule at a glance (random encounters are too many for this; their failures are
+/// listed below).
+std::string imazuVerdictTable(const std::vector<EncounterRun>& runs) {
+  std::vector<std::string> variants;
+  std::map<std::string, std::map<std::uint64_t, const EncounterRun*>> cells;
+  for (const EncounterRun* r : inJobOrder(runs)) {
+    if (r->set != "imazu") continue;
+    const std::string v = fmt::format("{} / {} / {}", r->local, r->sensing, r->model);
+    if (!cells.count(v)) variants.push_back(v);
+    cells[v][r->encounter] = r;
+  }
+  if (variants.empty()) return "";
+  std::set<std::uint64_t> problems;
+  for (const auto& [v, by] : cells)
+    for (const auto& [n, r] : by) problems.insert(n);
+  std::ostringstream out;
+  out << "\n## Imazu verdicts per problem\n\n"
+         "Per ship in order (TS1, TS2, TS3): the type the judge latched (H head-on, G crossing give-way, S crossing "
+         "stand-on, O overtaking, T overtaken, – no risk of collision), ✓ compliant, ✗ not, ✗✗ collision; "
+         "then whether the goal was reached.\n\n"
+      << "| problem |";
+  for (const std::string& v : variants) out << ' ' << cell(v) << " |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < variants.size(); ++i) out << "---|";
+  out << '\n';
+  for (std::uint64_t n : problems) {
+    std::string name;
+    std::string row;
+    for (const std::string& v : variants) {
+      const auto it = cells[v].find(n);
+      if (it == cells[v].end()) {
+        row += " |";
+        continue;
+      }
+      const EncounterRun& r = *it->second;
+      name = r.name;
+      std::string c;
+      for (const ShipVerdict& s : r.ships)
+        c += (c.empty() ? "" : " ") + typeLetter(s.type) + (s.collided ? "✗✗" : s.compliant ? "✓" : "✗");
+      row += ' ' + c + (r.reached_goal ? "" : " (goal not reached)") + " |";
+    }
+    out << "| " << name << " |" << row << '\n';
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::vector<VariantSummary> summarizeEncounters(const std::vector<EncounterRun>& runs) {
@@ -174,6 +231,8 @@ std::string encounterMarkdown(const std::vector<EncounterRun>& runs) {
                        num(percentile(v.gaps, 0.5), 1), num(v.time_lost_mean, 2), num(v.time_lost_max, 2),
                        num(v.deviation_mean, 1), num(v.deviation_max, 1), v.unexpected_types);
   }
+
+  out << imazuVerdictTable(runs);
 
   std::size_t failed = 0;
   for (const EncounterRun& r : runs)
