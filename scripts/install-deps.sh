@@ -61,6 +61,9 @@ TEST_PACKAGES=(
   gpsd gpsd-clients
   # the man page, made from `usvplan --help` (built with the rest of the tree)
   help2man
+  # GNU parallel: the encounter benchmark's shards as separate processes, here or over ssh
+  # (scripts/encounters-parallel.sh and its test part scripts/test-parts/encounters-parallel.sh)
+  parallel
 )
 
 PACKAGE_PACKAGES=(
