@@ -6,7 +6,7 @@
 
 #include <usvplan/core/rng.hpp>
 #include <usvplan/global/planner.hpp>
-#include <usvplan/io/scenario_loader.hpp>
+#include <usvplan/data/scenario_loader.hpp>
 #include <usvplan/version.hpp>
 
 int main(int argc, char** argv) {
