@@ -219,12 +219,15 @@ TEST(Encounters, RandomEncountersCoverTheGeometriesTheyClaim) {
   EXPECT_GT(stand_on_max, 155);
 }
 
-TEST(Encounters, KeysOfOtherBranchesAreWrittenOnlyWhenSwitchedOn) {
+TEST(Encounters, AisAndSensingKeysAreWrittenOnlyWhenAskedAndLoad) {
   study::EncounterDesign d = study::randomEncounter(1, 0);
   d.ships.front().ais = false;
-  const std::string off = study::encounterYaml(d);
-  EXPECT_EQ(off.find("ais: false"), std::string::npos);
-  EXPECT_EQ(off.find("sensing:"), std::string::npos);
+  study::YamlOptions off;
+  off.ais_key = false;
+  const std::string plain = study::encounterYaml(d, off);
+  EXPECT_EQ(plain.find("ais: false"), std::string::npos);
+  EXPECT_EQ(plain.find("sensing:"), std::string::npos);
+  EXPECT_EQ(study::YamlOptions{}.ais_key, study::kScenarioHasShipAisKey);  // the default follows the switch
   study::YamlOptions on;
   on.ais_key = true;
   on.sensing_seed = 17;

@@ -128,10 +128,7 @@ TEST(RobustCheck, CollisionRecountAgreesAndCatchesAMiscount) {
       "goal: {position: [390, 100], tolerance: 5}\nvessel: {speed: 10, radius: 2}\n"
       "ships: [{name: T, radius: 4, start: [300, 100], velocity: [-5, 0]}]\nplanner: {sim_time_limit: 60}\n",
       ".", "headon.yaml");
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "astar";
-  req.local_planner = "none";
+  test_support::NamedRun req{.scenario = &s, .global_planner = "astar", .local_planner = "none"};
   SimResult r = test_support::simulate(req);
   ASSERT_GE(r.collisions, 1) << r.message;
   EXPECT_EQ(study::recountCollisions(s, r.trajectory), r.collisions);

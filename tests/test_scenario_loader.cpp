@@ -37,13 +37,7 @@ Scenario fromString(const std::string& yaml) { return loadScenarioFromString(yam
 
 /// The InputError a text raises (fails the test when it loads).
 InputError refusal(const std::string& yaml) {
-  try {
-    fromString(yaml);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "loaded, but should have been refused:\n" << yaml;
-  return InputError("", "", "");
+  return test_support::thrownInputError([&] { (void)fromString(yaml); }, yaml);
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {

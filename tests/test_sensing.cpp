@@ -331,25 +331,13 @@ TEST(Sensing, SameSeedSameReportsOtherSeedOthers) {
 namespace {
 
 ShipReport aisReport(std::size_t ship, double t, Vec2 p, Vec2 v, double sp = 10.0, double sv = 0.3) {
-  ShipReport r;
-  r.ship = ship;
-  r.sensor = SensorKind::Ais;
-  r.t_valid = r.t_received = t;
-  r.position = p;
-  r.velocity = v;
-  r.position_sigma = sp;
-  r.velocity_sigma = sv;
-  return r;
+  return {.ship = ship, .sensor = SensorKind::Ais, .t_valid = t, .t_received = t, .position = p, .velocity = v,
+          .position_sigma = sp, .velocity_sigma = sv};
 }
 
 ShipReport radarReport(std::size_t ship, double t, Vec2 p, double sp = 15.0) {
-  ShipReport r;
-  r.ship = ship;
-  r.sensor = SensorKind::Radar;
-  r.t_valid = r.t_received = t;
-  r.position = p;
-  r.position_sigma = sp;
-  return r;
+  return {.ship = ship, .sensor = SensorKind::Radar, .t_valid = t, .t_received = t, .position = p,
+          .velocity = std::nullopt, .position_sigma = sp, .velocity_sigma = 0.0};
 }
 
 }  // namespace
@@ -552,12 +540,10 @@ std::string scene2WithDarkShip() {
   yaml.replace(yaml.find(ships), ships.size(),
                ships + "  - {name: dark, radius: 5.0, waypoints: [[-300, -450], [-300, -900], [300, -900]], speed: 10, ais: false}\n"
                        "  - {name: ghost, radius: 5.0, start: [400, -400], velocity: [0, 0], ais: false}\n");
-  return yaml + R"(
-sensing:
-  ais:   {interval: 10, latency: 1.0, position_sigma: 10, velocity_sigma: 0.3, dropout: 0.05}
-  radar: {range: 500, sweep: 2.5, position_sigma: 15}
-  seed: 1
-)";
+  // the issue's sensing with a 500 m radar, so that the dark ships leave its range
+  std::string sensing = kIssueSensing;
+  sensing.replace(sensing.find("range: 3000"), 11, "range: 500");
+  return yaml + sensing;
 }
 
 }  // namespace
@@ -645,13 +631,7 @@ TEST(Sensing, WithoutTheBlockThePlannerSeesTheTruth) {
 namespace {
 
 InputError refusal(const std::string& yaml) {
-  try {
-    fromYaml(yaml);
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "loaded, but should have been refused:\n" << yaml;
-  return InputError("", "", "");
+  return test_support::thrownInputError([&] { (void)fromYaml(yaml); }, yaml);
 }
 
 }  // namespace

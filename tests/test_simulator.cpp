@@ -109,8 +109,7 @@ TEST(SimEncounter, PassingShipCpaIsContinuousNotSampled) {
   Scenario s = openWater();
   s.goal = {{480, 0}, 10.0};
   s.ships.push_back({"TS1", 5.0, ShipTrack::constantVelocity({400, 50}, {-5, 0})});
-  test_support::NamedRun req;
-  req.scenario = &s;
+  test_support::NamedRun req{.scenario = &s};
   req.options.global_path = straightTrack(s);
   req.local_planner = "none";
   const SimResult r = test_support::simulate(req);
@@ -134,8 +133,7 @@ TEST(SimLoop, ShipOnACollisionCourseGivesExactlyOneCollision) {
   // lasting about 1.4 s, i.e. 14 control steps, must count once.
   Scenario s = openWater();
   s.ships.push_back({"TS1", 5.0, ShipTrack::constantVelocity({200, -100}, {0, 5})});
-  test_support::NamedRun req;
-  req.scenario = &s;
+  test_support::NamedRun req{.scenario = &s};
   req.options.global_path = straightTrack(s);
   req.local_planner = "none";  // ignores ships
   const SimResult r = test_support::simulate(req);
@@ -172,10 +170,7 @@ class SimScene1 : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SimScene1, PathFollowerSailsThePlannedTime) {
   const Scenario s = scene("scene1-currents.yaml");
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = GetParam();
-  req.local_planner = "none";
+  test_support::NamedRun req{.scenario = &s, .global_planner = GetParam(), .local_planner = "none"};
   const SimResult r = test_support::simulate(req);
   ASSERT_TRUE(r.first_plan.feasible) << r.first_plan.message;
   ASSERT_TRUE(r.reached_goal) << r.message;
@@ -193,10 +188,7 @@ TEST(SimLoop, Scene1WithTheThreeDofModel) {
   // The dynamic model skids in turns and holds at most 0.59 rad/s, yet follows the plan as closely.
   Scenario s = scene("scene1-currents.yaml");
   s.vessel.model.enabled = true;  // what `vessel.model: 3dof` sets
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "coc-rrtstar";
-  req.local_planner = "none";
+  test_support::NamedRun req{.scenario = &s, .global_planner = "coc-rrtstar", .local_planner = "none"};
   const SimResult r = test_support::simulate(req);
   EXPECT_EQ(r.vessel_model, "3dof");
   ASSERT_TRUE(r.reached_goal) << r.message;
@@ -217,10 +209,7 @@ TEST(SimLoop, Scene1WithTheThreeDofModel) {
 
 TEST(SimLoop, Scene3ReplansOnTheLiveFieldAndIsDeterministic) {
   const Scenario s = scene("scene3-dynamic.yaml");
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "coc-rrtstar";
-  req.local_planner = "none";
+  test_support::NamedRun req{.scenario = &s, .global_planner = "coc-rrtstar", .local_planner = "none"};
   req.options.seed = 7;
   req.options.global_budget.iterations = 300;  // keeps the test fast; determinism does not depend on it
   const SimResult a = test_support::simulate(req);
@@ -242,9 +231,7 @@ TEST(SimScene3, ReplansRefineTheRouteTheyAreGiven) {
   // one succeeds, and the run arrives.
   Scenario s = scene("scene3-dynamic.yaml");
   s.params.set("replan_iterations", 1);
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.local_planner = "none";
+  test_support::NamedRun req{.scenario = &s, .local_planner = "none"};
   const SimResult r = test_support::simulate(req);
   ASSERT_TRUE(r.reached_goal) << r.message;
   EXPECT_GE(r.replans, 20) << eventLog(r);
@@ -258,10 +245,7 @@ TEST(SimScene3, ReplansRefineTheRouteTheyAreGiven) {
 
 TEST(SimScene2, ProposedIsCompliantAndPlainDwaIsNot) {
   const Scenario s = scene("scene2-ships.yaml");
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "coc-rrtstar";
-  req.local_planner = "proposed";
+  test_support::NamedRun req{.scenario = &s, .global_planner = "coc-rrtstar", .local_planner = "proposed"};
   const SimResult p = test_support::simulate(req);
   ASSERT_TRUE(p.reached_goal) << p.message;
   EXPECT_EQ(p.collisions, 0) << eventLog(p);
@@ -310,8 +294,7 @@ TEST(SimLoop, DwaPlannersDoNotOrbitAGoalAbeam) {
     s.goal = {goal, 10.0};
     s.params.set("sim_time_limit", 120);
     for (const char* local : {"dwa", "dwa-colregs", "dwa-dstar", "proposed"}) {
-      test_support::NamedRun req;
-      req.scenario = &s;
+      test_support::NamedRun req{.scenario = &s};
       req.options.global_path = straightTrack(s);
       req.local_planner = local;
       const SimResult r = test_support::simulate(req);
@@ -323,10 +306,7 @@ TEST(SimLoop, DwaPlannersDoNotOrbitAGoalAbeam) {
 
 TEST(SimLoop, UnknownPlannersAreBadInput) {
   const Scenario s = openWater();
-  test_support::NamedRun req;
-  req.scenario = &s;
-  req.global_planner = "astar";
-  req.local_planner = "no-such-planner";
+  test_support::NamedRun req{.scenario = &s, .global_planner = "astar", .local_planner = "no-such-planner"};
   EXPECT_THROW(test_support::simulate(req), InputError);
   req.local_planner = "none";
   req.global_planner = "no-such-planner";
@@ -336,8 +316,7 @@ TEST(SimLoop, UnknownPlannersAreBadInput) {
 TEST(SimLoop, TimeLimitEndsTheRunWithoutTheGoal) {
   Scenario s = openWater();
   s.params.set("sim_time_limit", 5.0);
-  test_support::NamedRun req;
-  req.scenario = &s;
+  test_support::NamedRun req{.scenario = &s};
   req.options.global_path = straightTrack(s);
   req.local_planner = "none";
   const SimResult r = test_support::simulate(req);

@@ -33,6 +33,17 @@ inline std::filesystem::path perTestScratch(const std::string& tag) {
   return dir;
 }
 
+/// The InputError `load` throws; fails the test, showing `text`, when it throws none.
+inline InputError thrownInputError(const std::function<void()>& load, const std::string& text) {
+  try {
+    load();
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "loaded, but should have been refused:\n" << text;
+  return InputError("", "", "");
+}
+
 /// The InputError message `f` throws, or "(not refused)".
 inline std::string refusal(const std::function<void()>& f) {
   try {

@@ -268,10 +268,7 @@ TEST(TuneObjective, TheComplianceJudgeReadsItsOwnThresholdsNeverThePlanners) {
   const Scenario base = loadScenario(USVPLAN_SOURCE_DIR "/scenarios/encounters/crossing-giveway.yaml");
   const Scenario loose = study::withParameter(base, "planner.colregs_range", 0.0);
   const Scenario blind_judge = study::withParameter(base, "planner.judge_range", 0.0);
-  test_support::NamedRun req;
-  req.global_planner = "astar";
-  req.local_planner = "dwa";
-  req.scenario = &base;
+  test_support::NamedRun req{.scenario = &base, .global_planner = "astar", .local_planner = "dwa"};
   const SimResult a = test_support::simulate(req);
   req.scenario = &loose;
   const SimResult b = test_support::simulate(req);

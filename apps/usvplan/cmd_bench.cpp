@@ -164,23 +164,12 @@ int runMerge(const BenchOptions& o) {
   std::vector<bench::EncounterRun> encounter_runs;
   for (const fs::path& file : mergeFiles(o.merge)) {
     // Each line is one record: the paper's tables' or the encounter benchmark's.
-    std::ifstream in(file);
-    if (!in) throw InputError(file.string(), "", "cannot open");
-    std::string line;
-    for (int n = 1; std::getline(in, line); ++n) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      const std::string where = fmt::format("{}:{}", file.string(), n);
-      nlohmann::json j;
-      try {
-        j = nlohmann::json::parse(line);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(where, "", std::string("not JSON: ") + e.what());
-      }
+    bench::forEachJsonLine(file, [&](const nlohmann::json& j, const std::string& where) {
       if (bench::isEncounterRecord(j))
         encounter_runs.push_back(bench::encounterRunFromJson(j, where));
       else
         records.push_back(bench::recordFromJson(j, where));
-    }
+    });
   }
   if (records.empty() && encounter_runs.empty()) throw InputError("", "--merge", "the files hold no records");
   // The same job in two files (a shard merged twice) would count twice: refuse it.

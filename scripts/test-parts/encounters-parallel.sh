@@ -5,12 +5,8 @@
 # Needs GNU parallel (scripts/install-deps.sh).
 #   scripts/test-parts/encounters-parallel.sh [BUILD_DIR]     (default: build)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${1:-build}"
-[[ "$build" = /* ]] || build="$root/$build"
-cli="$build/usvplan"
-[ -x "$cli" ] || { echo "encounters-parallel: $cli not built" >&2; exit 2; }
-command -v parallel > /dev/null || { echo "encounters-parallel: GNU parallel not found (run scripts/install-deps.sh)" >&2; exit 2; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
+test_part_setup encounters-parallel "${1:-build}" parallel
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/usvplan-encounters-parallel-XXXXXX")"
 trap 'rm -rf "$work"' EXIT

@@ -5,14 +5,8 @@
 # the CLI's own JSON (within 1e-6 degrees). Needs gpsbabel and gdal-bin (scripts/install-deps.sh).
 #   scripts/test-parts/route-clients.sh [BUILD_DIR]     (default: build)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-build="${1:-build}"
-[[ "$build" = /* ]] || build="$root/$build"
-cli="$build/usvplan"
-[ -x "$cli" ] || { echo "route-clients: $cli not built" >&2; exit 2; }
-for tool in gpsbabel ogrinfo python3; do
-  command -v "$tool" > /dev/null || { echo "route-clients: $tool not found (run scripts/install-deps.sh)" >&2; exit 2; }
-done
+source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
+test_part_setup route-clients "${1:-build}" gpsbabel ogrinfo python3
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/usvplan-route-clients-XXXXXX")"
 trap 'rm -rf "$work"' EXIT

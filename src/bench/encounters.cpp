@@ -270,29 +270,15 @@ std::vector<EncounterRun> mergeEncounterRuns(std::vector<EncounterRun> runs) {
 // JSON Lines
 
 nlohmann::json toJson(const EncounterRun& r) {
-  nlohmann::json j;
-  j["benchmark"] = "encounters";
-  j["job"] = r.job;
-  j["jobs"] = r.jobs;
-  j["config"] = r.config;
-  j["set"] = r.set;
-  j["seed"] = r.seed;
-  j["encounter"] = r.encounter;
-  j["name"] = r.name;
-  j["local"] = r.local;
-  j["global"] = r.global;
-  j["sensing"] = r.sensing;
-  j["model"] = r.model;
-  j["reached_goal"] = r.reached_goal;
-  j["message"] = r.message;
-  j["collisions"] = r.collisions;
-  j["sailing_time"] = number(r.sailing_time);
-  j["straight_time"] = number(r.straight_time);
-  j["time_lost"] = number(r.time_lost);
-  j["path_length"] = number(r.path_length);
-  j["route_deviation"] = number(r.route_deviation);
-  j["min_gap"] = number(r.min_gap);
-  j["safety_domain"] = r.safety_domain;
+  // nlohmann::json keeps an object's keys sorted, so the record's text does not depend on this order.
+  nlohmann::json j = {
+      {"benchmark", "encounters"}, {"job", r.job}, {"jobs", r.jobs}, {"config", r.config}, {"set", r.set},
+      {"seed", r.seed}, {"encounter", r.encounter}, {"name", r.name}, {"local", r.local}, {"global", r.global},
+      {"sensing", r.sensing}, {"model", r.model}, {"reached_goal", r.reached_goal}, {"message", r.message},
+      {"collisions", r.collisions}, {"sailing_time", number(r.sailing_time)},
+      {"straight_time", number(r.straight_time)}, {"time_lost", number(r.time_lost)},
+      {"path_length", number(r.path_length)}, {"route_deviation", number(r.route_deviation)},
+      {"min_gap", number(r.min_gap)}, {"safety_domain", r.safety_domain}};
   nlohmann::json ships = nlohmann::json::array();
   for (const ShipVerdict& v : r.ships)
     ships.push_back({{"ship", v.ship},       {"designed", v.designed}, {"type", v.type},
@@ -360,10 +346,6 @@ EncounterRun encounterRunFromJson(const nlohmann::json& j, const std::string& so
   }
 }
 
-std::string encounterJsonLines(const std::vector<EncounterRun>& runs) {
-  std::string out;
-  for (const EncounterRun& r : runs) out += toJson(r).dump() + '\n';
-  return out;
-}
+std::string encounterJsonLines(const std::vector<EncounterRun>& runs) { return jsonLines(runs); }
 
 }  // namespace usvplan::bench

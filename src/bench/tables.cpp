@@ -292,6 +292,15 @@ PlanBudget budgetFor(const std::string& planner, const TableOptions& o) {
   return b;
 }
 
+/// What every record of a job says before its metrics: which table, job, scene, pair, planner
+/// and seed, and how it ended.
+RunRecord recordOf(int table, const Job& job, const std::string& scene, const Endpoints& e, bool success,
+                   const std::string& message) {
+  return {.table = table, .job = job.index, .scene = scene, .pair = pairLabel(e), .endpoints = e,
+          .planner = job.planner, .seed = job.seed, .success = success, .message = message, .metrics = {},
+          .params = {}};
+}
+
 /// Tables 4 and 5: the planners plan; `reference` runs once per pair (cached) for the gap.
 class GlobalRunner {
  public:
@@ -312,16 +321,7 @@ class GlobalRunner {
       result = planner->plan(request, rng);
     }
     const double ref_time = reference(job.pair).sailing_time;
-    RunRecord r;
-    r.table = table_;
-    r.job = job.index;
-    r.scene = s.name;
-    r.pair = pairLabel(e);
-    r.endpoints = e;
-    r.planner = job.planner;
-    r.seed = job.seed;
-    r.success = result.feasible;
-    r.message = result.message;
+    RunRecord r = recordOf(table_, job, s.name, e, result.feasible, result.message);
     r.metrics = {
         {"path_length", result.feasible ? result.path_length : kNaN},
         {"sailing_time", result.feasible ? finiteOrNaN(result.sailing_time) : kNaN},
@@ -388,16 +388,7 @@ RunRecord simulateJob(int table, const Scenario& scene, const std::vector<Endpoi
   for (const auto& [ship, gap] : res.closest_ship_distance)
     if (!(gap >= min_gap)) min_gap = gap;
 
-  RunRecord r;
-  r.table = table;
-  r.job = job.index;
-  r.scene = s.name;
-  r.pair = pairLabel(e);
-  r.endpoints = e;
-  r.planner = job.planner;
-  r.seed = job.seed;
-  r.success = res.reached_goal;
-  r.message = res.message;
+  RunRecord r = recordOf(table, job, s.name, e, res.reached_goal, res.message);
   r.metrics = {
       {"path_length", res.path_length},
       {"sailing_time", res.sailing_time},
@@ -684,28 +675,29 @@ RunRecord recordFromJson(const nlohmann::json& j, const std::string& source) {
   }
 }
 
-std::string toJsonLines(const std::vector<RunRecord>& records) {
-  std::string out;
-  for (const RunRecord& r : records) out += toJson(r).dump() + '\n';
-  return out;
-}
+std::string toJsonLines(const std::vector<RunRecord>& records) { return jsonLines(records); }
 
-std::vector<RunRecord> readJsonLines(const std::filesystem::path& file) {
+void forEachJsonLine(const std::filesystem::path& file,
+                     const std::function<void(const nlohmann::json&, const std::string& where)>& line) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string(), "", "cannot open");
-  std::vector<RunRecord> out;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = fmt::format("{}:{}", file.string(), n);
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(line);
+      j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
       throw InputError(where, "", std::string("not JSON: ") + e.what());
     }
-    out.push_back(recordFromJson(j, where));
+    line(j, where);
   }
+}
+
+std::vector<RunRecord> readJsonLines(const std::filesystem::path& file) {
+  std::vector<RunRecord> out;
+  forEachJsonLine(file, [&](const nlohmann::json& j, const std::string& where) { out.push_back(recordFromJson(j, where)); });
   return out;
 }
 

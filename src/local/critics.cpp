@@ -22,13 +22,13 @@ void addNote(std::string& note, const std::string& what) { note += (note.empty()
 // ---------------------------------------------------------------- heading, velocity, dist
 
 HeadingCritic::HeadingCritic(const CriticSettings& s)
-    : weight_(s.weight.value_or(DwaParams::from(s.params).heading_weight)) {}
+    : WeightedCritic(s.weight.value_or(DwaParams::from(s.params).heading_weight)) {}
 VelocityCritic::VelocityCritic(const CriticSettings& s)
-    : weight_(s.weight.value_or(DwaParams::from(s.params).velocity_weight)) {}
+    : WeightedCritic(s.weight.value_or(DwaParams::from(s.params).velocity_weight)) {}
 DistCritic::DistCritic(const CriticSettings& s)
-    : weight_(s.weight.value_or(DwaParams::from(s.params).dist_weight)), cap_(DwaParams::from(s.params).dwa_dist_cap) {}
+    : WeightedCritic(s.weight.value_or(DwaParams::from(s.params).dist_weight)), cap_(DwaParams::from(s.params).dwa_dist_cap) {}
 DStarCritic::DStarCritic(const CriticSettings& s)
-    : weight_(s.weight.value_or(DwaParams::from(s.params).dist_weight)), cap_(DwaParams::from(s.params).dwa_dist_cap) {}
+    : WeightedCritic(s.weight.value_or(DwaParams::from(s.params).dist_weight)), cap_(DwaParams::from(s.params).dwa_dist_cap) {}
 
 void HeadingCritic::prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) {
   use_course_ = hints.has_course;

@@ -106,6 +106,17 @@ nlohmann::json toJson(const RunRecord& record);
 /// Throws InputError naming `source` when a field is missing or has the wrong type.
 RunRecord recordFromJson(const nlohmann::json& j, const std::string& source);
 std::string toJsonLines(const std::vector<RunRecord>& records);
+/// Records of any kind with a toJson() overload as JSON Lines: one compact object a line.
+template <class Record>
+std::string jsonLines(const std::vector<Record>& records) {
+  std::string out;
+  for (const Record& r : records) out += toJson(r).dump() + '\n';
+  return out;
+}
+/// Calls `line(json, where)` for every non-blank line of a JSON Lines file, `where` being
+/// "file:line" for messages; InputError when the file cannot be opened or a line is not JSON.
+void forEachJsonLine(const std::filesystem::path& file,
+                     const std::function<void(const nlohmann::json&, const std::string& where)>& line);
 /// Reads every record of a JSON Lines file (blank lines skipped). Throws InputError with the
 /// file name and line number for malformed input.
 std::vector<RunRecord> readJsonLines(const std::filesystem::path& file);

@@ -51,6 +51,17 @@ class Critic {
   virtual void debrief(const Candidate& /*chosen*/, std::string& /*note*/) const {}
 };
 
+/// A critic of eq. 16's weighted sum: its weight is fixed at construction (the scenario's or the
+/// critic list's, else its parameter's default).
+class WeightedCritic : public Critic {
+ public:
+  explicit WeightedCritic(double weight) : weight_(weight) {}
+  double weight() const final { return weight_; }
+
+ private:
+  double weight_;
+};
+
 /// H of eq. 16: pi - |angle between the course over ground at the rollout's end and the bearing
 /// from there to the target| (the classic DWA heading term, crab-aware). The target is the
 /// lookahead point pushed along the line of sight by the rollouts' reach, so a rollout longer
@@ -60,17 +71,15 @@ class Critic {
 /// the score is pi x (1 - closest approach of the rollout to the goal / (reach + tolerance)),
 /// pi for every rollout that enters the disc. Scoring the end's bearing there lets a vessel whose
 /// turning circle does not fit around the goal orbit it for ever at the turning radius.
-class HeadingCritic final : public Critic {
+class HeadingCritic final : public WeightedCritic {
  public:
   /// Default weight: heading_weight (alpha).
   explicit HeadingCritic(const CriticSettings& s);
   const char* name() const override { return "heading"; }
-  double weight() const override { return weight_; }
   void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
   double score(const Candidate& c) const override;
 
  private:
-  double weight_;
   Vec2 target_;
   bool use_course_{false};
   double course_{0};
@@ -80,30 +89,26 @@ class HeadingCritic final : public Critic {
 };
 
 /// V of eq. 16: the commanded surge speed.
-class VelocityCritic final : public Critic {
+class VelocityCritic final : public WeightedCritic {
  public:
   /// Default weight: velocity_weight (gamma).
   explicit VelocityCritic(const CriticSettings& s);
   const char* name() const override { return "velocity"; }
-  double weight() const override { return weight_; }
   double score(const Candidate& c) const override;
 
- private:
-  double weight_;
 };
 
 /// D of eq. 16: clearance of the rollout to the nearest obstacle (inflated islands, ships'
 /// hulls moved along their velocity), capped at dwa_dist_cap.
-class DistCritic final : public Critic {
+class DistCritic final : public WeightedCritic {
  public:
   /// Default weight: dist_weight (beta).
   explicit DistCritic(const CriticSettings& s);
   const char* name() const override { return "dist"; }
-  double weight() const override { return weight_; }
   double score(const Candidate& c) const override;
 
  private:
-  double weight_, cap_;
+  double cap_;
 };
 
 /// D* of eqs. 18-19 (reading in docs/local-planners.md): every obstacle i in play has the speed
@@ -111,19 +116,18 @@ class DistCritic final : public Critic {
 /// a sample's score is min_i psi_i * min(d_i, cap): eq. 18's psi times the capped DWA dist of
 /// each obstacle, the nearest in that measure counting. A fast ship at 30 m thus counts like an
 /// island at 15 m or less.
-class DStarCritic final : public Critic {
+class DStarCritic final : public WeightedCritic {
  public:
   /// Default weight: dist_weight (beta); the cap is dwa_dist_cap.
   explicit DStarCritic(const CriticSettings& s);
   const char* name() const override { return "dstar"; }
-  double weight() const override { return weight_; }
   void prepare(const LocalContext& ctx, const std::vector<Candidate>& candidates, DwaHints& hints) override;
   double score(const Candidate& c) const override;
   /// psi per ctx.ships entry after prepare (0 for ships not in play: no sample within the cap).
   const std::vector<double>& speedFactors() const { return psi_; }
 
  private:
-  double weight_, cap_;
+  double cap_;
   std::vector<double> psi_;
 };
 
