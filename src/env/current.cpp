@@ -136,17 +136,32 @@ std::vector<Eddy> TimeVaryingEddyField::eddiesAt(double t) const {
   return out;
 }
 
+// No SLP vectorisation here: GCC 12 (since the library is built with -fno-semantic-interposition)
+// turned the sum into a 16-byte reload of the two 8-byte halves just stored, a store-forwarding
+// stall per eddy that made scene 3's replans 25% slower (perf, issue 16). Scalar additions in the
+// same order: the same result, bit for bit.
+#if defined(__GNUC__) && !defined(__clang__)
+[[gnu::optimize("no-tree-slp-vectorize")]]
+#endif
 Vec2 TimeVaryingEddyField::at(Vec2 p, double t) const {
-  Vec2 c = uniform_;
+  double cx = uniform_.x, cy = uniform_.y;
   const std::int64_t k = epochIndex(t, v_.period);
   const std::size_t n = home_.size();
   if (k >= 0 && static_cast<std::uint64_t>(k) < table_epochs_) {
     const Eddy* e = table_.data() + static_cast<std::size_t>(k) * n;
-    for (std::size_t i = 0; i < n; ++i) c += e[i].velocity(p);
-    return c;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 v = e[i].velocity(p);
+      cx += v.x;
+      cy += v.y;
+    }
+    return {cx, cy};
   }
-  for (std::size_t i = 0; i < n; ++i) c += drawEddy(i, k).velocity(p);
-  return c;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 v = drawEddy(i, k).velocity(p);
+    cx += v.x;
+    cy += v.y;
+  }
+  return {cx, cy};
 }
 
 FieldMaximum strongestCurrent(const CurrentField& field, const Bounds& b, double h, double t) {
