@@ -204,7 +204,7 @@ TEST(DwaColregs, StandOnActsWhenRule17bAppliesAndNeverTurnsToPort) {
     min_gap = std::min(min_gap, distance(own.position, ship) - 8.0);
     const auto ctx = context(s, *model, own, own.position + Vec2{40, 0}, {{"TS1", 5, ship, ship_v}}, t);
     const ClosestApproach cpa = closestApproach(ship - own.position, ship_v - VesselModel::groundVelocity(own, {}));
-    if (t_act < 0 && rule17bApplies(cpa, 8.0, th)) t_act = t;
+    if (t_act < 0 && rule17bApplies(cpa, distance(ship, own.position), 8.0, th)) t_act = t;
     const LocalDecision d = planner->decide(ctx);
     if (t_act < 0) {
       EXPECT_LE(std::abs(d.command.r), kTol) << "t = " << t << ": " << d.note;

@@ -32,6 +32,7 @@ ColregsThresholds colregsThresholds(const ColregsParams& p) {
           .headon_doubt_sector = p.colregs_headon_doubt_sector,
           .standon_act_tcpa = p.colregs_standon_act_tcpa,
           .standon_act_margin = p.colregs_standon_act_margin,
+          .standon_act_range = p.colregs_standon_act_range,
           .min_ship_speed = p.colregs_min_ship_speed};
 }
 
@@ -74,8 +75,9 @@ EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec
   return a;
 }
 
-bool rule17bApplies(const ClosestApproach& cpa, double radii_sum, const ColregsThresholds& th) {
-  return cpa.tcpa > 0.0 && cpa.tcpa < th.standon_act_tcpa && cpa.dcpa < radii_sum + th.standon_act_margin;
+bool rule17bApplies(const ClosestApproach& cpa, double range, double radii_sum, const ColregsThresholds& th) {
+  return cpa.tcpa > 0.0 && cpa.dcpa < radii_sum + th.standon_act_margin &&
+         (cpa.tcpa < th.standon_act_tcpa || range - radii_sum < th.standon_act_range);
 }
 
 bool encounterOver(const EncounterGeometry& g, const ColregsThresholds& th) {
@@ -96,7 +98,7 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
     e.held_speed = own_speed;
     e.acting = false;
   }
-  if (standOnType(e.type) && !e.acting && rule17bApplies(a.geometry.cpa, radii_sum, th_)) e.acting = true;
+  if (standOnType(e.type) && !e.acting && rule17bApplies(a.geometry.cpa, a.geometry.range, radii_sum, th_)) e.acting = true;
   e.last = a.geometry;
   return e;
 }

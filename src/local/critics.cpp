@@ -220,10 +220,13 @@ struct AvoidanceCourse {
 /// ship with a duty to act, at kAvoidanceMargin x its passing distance. To starboard it is searched from
 /// `held` (the latched heading) at least min_alteration away (Rule 8(b)) and no less than the
 /// alteration already made; on either side (overtaking) from the present heading. If none
-/// within 150 deg passes clear, the largest alteration searched.
+/// within 150 deg passes clear, the largest alteration searched. `must_alter`: a give-way or
+/// head-on duty has not yet turned min_alteration to starboard, so the present course does not
+/// count as clear even when it passes (a small drift that happens to clear is not an action
+/// readily apparent to the other ship, Rule 8(b); Imazu problems 6 and 14 caught it).
 AvoidanceCourse avoidanceCourse(const LocalContext& ctx, const std::vector<Duty>& duties, bool starboard_only,
                                 double held, double present_factor, const ColregsThresholds& th,
-                                double min_alteration) {
+                                double min_alteration, bool must_alter) {
   const VesselSpec& spec = ctx.scenario->vessel;
   const Vec2 current = ctx.scenario->current->at(ctx.own.position, ctx.t);
   const double u = std::max(ctx.own.u, 0.3 * spec.speed);
@@ -235,7 +238,7 @@ AvoidanceCourse avoidanceCourse(const LocalContext& ctx, const std::vector<Duty>
   };
   auto cog = [&](double heading) { return (Vec2::polar(u, heading) + current).angle(); };
   AvoidanceCourse out;
-  if (clearAt(ctx.own.heading, present_factor)) {
+  if (!must_alter && clearAt(ctx.own.heading, present_factor)) {
     out.present_ok = true;
     out.course = cog(ctx.own.heading);
     return out;
@@ -266,12 +269,17 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   const Vec2 own_v = VesselModel::groundVelocity(ctx.own, ctx.scenario->current->at(ctx.own.position, ctx.t));
 
   std::vector<Duty> acting, standing;
-  bool starboard_only = false;
+  bool starboard_only = false, must_alter = false;
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
                                               s.position, s.velocity, spec.radius + s.radius);
     Duty duty{i, &e, th.dcpa_safe};
+    if (e.type == EncounterType::HeadOn || e.type == EncounterType::CrossingGiveWay) {
+      LatchedEncounter& held = *latch_.find(s.name);
+      held.altered = std::max(held.altered, -angleDiff(ctx.own.heading, held.held_heading));
+      if (held.altered < params_.colregs_min_alteration) must_alter = true;
+    }
     switch (e.type) {
       case EncounterType::None: continue;
       case EncounterType::HeadOn:
@@ -360,7 +368,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     // clears by the margin; start only when it does not clear dcpa_safe itself.
     const double present_factor = hinting_ ? kAvoidanceMargin : 1.0;
     const AvoidanceCourse a = avoidanceCourse(ctx, acting, starboard_only, first->held_heading, present_factor, th,
-                                             params_.colregs_min_alteration);
+                                             params_.colregs_min_alteration, must_alter);
     hinting_ = !a.present_ok;
     if (hinting_) {
       hints.has_course = true;

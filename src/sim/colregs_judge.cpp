@@ -26,6 +26,14 @@ Vec2 ownVelocity(const std::vector<EncounterSample>& s, std::size_t i) {
   return dt > 0.0 ? (s[b].own_position - s[a].own_position) / dt : Vec2{};
 }
 
+/// Own ground velocity that brought the vessel to sample i (backward difference; forward at the
+/// start): the velocity the planner saw when it decided at i, before its manoeuvre shows.
+Vec2 ownVelocityInto(const std::vector<EncounterSample>& s, std::size_t i) {
+  const std::size_t a = i == 0 ? 0 : i - 1, b = i == 0 ? std::min<std::size_t>(1, s.size() - 1) : i;
+  const double dt = s[b].t - s[a].t;
+  return dt > 0.0 ? (s[b].own_position - s[a].own_position) / dt : Vec2{};
+}
+
 void addReason(ComplianceVerdict& v, const std::string& why) {
   v.compliant = false;
   v.reason += (v.reason.empty() ? "" : "; ") + why;
@@ -56,6 +64,18 @@ LatchWindow latchWindow(const std::vector<EncounterSample>& s, const ColregsThre
   return w;
 }
 
+/// The first sample in [from, to] at which Rule 17(b) applies, or to + 1. On the velocity before
+/// the sample's own action: a central difference would already see the turn the vessel makes
+/// there and could push the onset past it.
+std::size_t rule17bOnset(const std::vector<EncounterSample>& s, std::size_t from, std::size_t to, double radii,
+                         const ColregsThresholds& th) {
+  for (std::size_t i = from; i <= to && i < s.size(); ++i) {
+    const Vec2 rel = s[i].other_position - s[i].own_position;
+    if (rule17bApplies(closestApproach(rel, s[i].other_velocity - ownVelocityInto(s, i)), rel.norm(), radii, th)) return i;
+  }
+  return to + 1;
+}
+
 bool inAny(const std::vector<std::pair<double, double>>& intervals, double t) {
   return std::any_of(intervals.begin(), intervals.end(), [t](const auto& iv) { return t >= iv.first && t <= iv.second; });
 }
@@ -71,6 +91,7 @@ ColregsThresholds judgeThresholds(const JudgeParams& p) {
           .headon_doubt_sector = p.judge_headon_doubt_sector,
           .standon_act_tcpa = p.judge_standon_act_tcpa,
           .standon_act_margin = p.judge_standon_act_margin,
+          .standon_act_range = p.judge_standon_act_range,
           .min_ship_speed = p.judge_min_ship_speed};
 }
 
@@ -147,15 +168,7 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
       }
       case EncounterType::CrossingStandOn:
       case EncounterType::Overtaken: {
-        std::size_t i_act = i_last + 1;
-        for (std::size_t i = i_latch; i <= i_last; ++i) {
-          const ClosestApproach cpa =
-              closestApproach(s[i].other_position - s[i].own_position, s[i].other_velocity - ownVelocity(s, i));
-          if (rule17bApplies(cpa, radii, th)) {
-            i_act = i;
-            break;
-          }
-        }
+        const std::size_t i_act = rule17bOnset(s, i_latch, i_last, radii, th);
         // Course and speed to keep: as latched, and afresh after each excused interval.
         double worst_course = 0.0, worst_speed = 0.0, ref_heading = held_heading, ref_u = held_u;
         bool was_excused = false;
@@ -218,13 +231,20 @@ std::vector<ComplianceVerdict> judgeEncounters(const std::vector<std::vector<Enc
                                                double own_radius, const std::vector<double>& radii,
                                                const JudgeParams& params) {
   const ColregsThresholds th = judgeThresholds(params);
-  // Each ship's duty to act (give way, head-on, overtaking) from latching until it is over.
+  // Each ship's duty to act (give way, head-on, overtaking) from latching until it is over, and
+  // a stand-on ship's from Rule 17(b)'s onset: acting for one ship overrides keeping course and
+  // speed for another (Rule 2(b)).
   std::vector<std::pair<double, double>> duty(per_ship.size(), {1.0, 0.0});  // empty interval
   for (std::size_t i = 0; i < per_ship.size(); ++i) {
-    const LatchWindow w = latchWindow(per_ship[i], th);
+    const std::vector<EncounterSample>& s = per_ship[i];
+    const LatchWindow w = latchWindow(s, th);
     if (w.type == EncounterType::HeadOn || w.type == EncounterType::CrossingGiveWay ||
         w.type == EncounterType::Overtaking)
-      duty[i] = {per_ship[i][w.latch].t, per_ship[i][w.end].t};
+      duty[i] = {s[w.latch].t, s[w.end].t};
+    if (w.type == EncounterType::CrossingStandOn || w.type == EncounterType::Overtaken) {
+      const std::size_t act = rule17bOnset(s, w.latch, w.end, own_radius + (i < radii.size() ? radii[i] : 0.0), th);
+      if (act <= w.end) duty[i] = {s[act].t, s[w.end].t};
+    }
   }
   std::vector<ComplianceVerdict> out;
   for (std::size_t i = 0; i < per_ship.size(); ++i) {

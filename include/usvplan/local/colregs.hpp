@@ -47,6 +47,10 @@ struct ColregsThresholds {
   /// hull radii sum plus standon_act_margin (the give-way ship alone can no longer avoid collision).
   double standon_act_tcpa;
   double standon_act_margin;   ///< m, Rule 17(b): see standon_act_tcpa
+  /// m, hull to hull, Rule 17(b) "so close": on a collision course (DCPA as above) a ship this
+  /// near calls for action whatever the TCPA; a slowly converging ship at 25 m may have a TCPA
+  /// of 20 s (Imazu problem 13).
+  double standon_act_range;
   double min_ship_speed;       ///< m/s: slower ships are static obstacles, not classified (Rule 3: not under way)
 
   /// The two sides' sector from dead ahead to 22.5 deg abaft the beam (112.5 deg, Rule 21(b)'s
@@ -87,8 +91,10 @@ struct EncounterAssessment {
 EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec2 own_velocity, Vec2 other_position,
                                       Vec2 other_velocity, const ColregsThresholds& th);
 
-/// Rule 17(b): the give-way ship alone can no longer avoid collision.
-bool rule17bApplies(const ClosestApproach& cpa, double radii_sum, const ColregsThresholds& th);
+/// Rule 17(b): the give-way ship alone can no longer avoid collision: on a collision course
+/// (DCPA < radii_sum + standon_act_margin, closing) with TCPA < standon_act_tcpa or, nearer than
+/// standon_act_range hull to hull, at any TCPA. `range` is centre to centre.
+bool rule17bApplies(const ClosestApproach& cpa, double range, double radii_sum, const ColregsThresholds& th);
 /// The encounter is over: range opening (TCPA <= 0) or out of range.
 bool encounterOver(const EncounterGeometry& g, const ColregsThresholds& th);
 
@@ -102,6 +108,10 @@ struct LatchedEncounter {
   /// stand-on: course-keeping is suspended by a duty to act for another ship; when it resumes,
   /// the course and speed to keep are taken afresh.
   bool suspended{false};
+  /// head-on, crossing give-way: the largest alteration to starboard of held_heading made so far
+  /// (rad). Until it reaches colregs_min_alteration the action is not yet "readily apparent"
+  /// (Rule 8(b)), and a present course that happens to pass clear does not end it.
+  double altered{0};
   EncounterGeometry last;  ///< the latest geometry
 };
 
