@@ -86,11 +86,14 @@ bool encounterOver(const EncounterGeometry& g, const ColregsThresholds& th) {
 
 const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t, Vec2 own_position,
                                                  double own_heading, double own_speed, Vec2 own_velocity,
-                                                 Vec2 other_position, Vec2 other_velocity, double radii_sum) {
+                                                 Vec2 other_position, Vec2 other_velocity, double radii_sum,
+                                                 double release_after) {
   LatchedEncounter& e = latched_[ship];
   const EncounterAssessment a =
       classifyEncounter(own_position, own_heading, own_velocity, other_position, other_velocity, th_);
-  if (e.type != EncounterType::None && encounterOver(a.geometry, th_)) e = LatchedEncounter{};  // released
+  const bool over = encounterOver(a.geometry, th_) && (a.geometry.cpa.tcpa < -release_after || release_after <= 0.0 ||
+                                                       a.geometry.range > th_.range);
+  if (e.type != EncounterType::None && over) e = LatchedEncounter{};  // released
   if (e.type == EncounterType::None && a.type != EncounterType::None) {
     e.type = a.type;
     e.t_latched = t;

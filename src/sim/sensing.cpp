@@ -141,7 +141,7 @@ void SensedTraffic::sense(double t, Vec2 own, const std::vector<ShipState>& trut
   for (std::size_t i = 0; i < sc_.ships.size(); ++i) {
     const auto e = tracker_.predict(i, t);
     if (!e) continue;
-    out.push_back({sc_.ships[i].name, sc_.ships[i].radius, e->position, e->velocity});
+    out.push_back({sc_.ships[i].name, sc_.ships[i].radius, e->position, e->velocity, e->position_sigma, e->velocity_sigma});
     Score& s = score_[i];
     const double ep = distance(e->position, truth[i].position);
     const double ev = distance(e->velocity, truth[i].velocity);

@@ -122,9 +122,12 @@ class EncounterLatch {
   explicit EncounterLatch(ColregsThresholds th) : th_(th) {}
 
   /// Updates one ship and returns its latched state (type None when not latched).
+  /// `release_after`: s, the encounter is over only once TCPA < -release_after (0: at the CPA, as
+  /// on the truth; a track's uncertainty makes its TCPA noisy near the CPA, which would end the
+  /// duty early and let the vessel turn back before it has passed).
   const LatchedEncounter& update(const std::string& ship, double t, Vec2 own_position, double own_heading,
                                  double own_speed, Vec2 own_velocity, Vec2 other_position, Vec2 other_velocity,
-                                 double radii_sum);
+                                 double radii_sum, double release_after = 0.0);
   const LatchedEncounter* find(const std::string& ship) const;
   /// Mutable access for the planner (suspending and resuming course-keeping); null if unknown.
   LatchedEncounter* find(const std::string& ship);

@@ -21,6 +21,10 @@ struct ObservedShip {
   double radius{0};
   Vec2 position;
   Vec2 velocity;
+  /// 1-sigma uncertainty of a tracked ship's position (m) and velocity (m/s), from its filter;
+  /// 0 when the planner is told the truth (no `sensing:`).
+  double position_sigma{0};
+  double velocity_sigma{0};
 };
 
 struct LocalContext {
