@@ -2,10 +2,8 @@
 // path at full speed, crabbing against the live current (the heading that holds the track
 // toward that point, as in eq. 6), and ignores every ship: the baseline that shows what
 // the local planners add.
-#include <algorithm>
-#include <cmath>
-
 #include "usvplan/cost/sailing_time.hpp"
+#include "usvplan/local/heading_control.hpp"
 #include "usvplan/local/planner.hpp"
 
 namespace usvplan {
@@ -28,17 +26,6 @@ class PathFollower final : public LocalPlanner {
     const double wanted = crabHeading(current, to / dist, spec.speed);
     out.command.r = yawRateToward(angleDiff(wanted, ctx.own.heading), spec);
     return out;
-  }
-
- private:
-  /// Yaw-rate command for a heading error e: proportional near the target, never faster than
-  /// the rate from which the yaw acceleration limit can still stop the turn at the target
-  /// (sqrt(2·a·|e|), halved for margin), and within max_yaw_rate. No overshoot, no chatter.
-  static double yawRateToward(double e, const VesselSpec& spec) {
-    constexpr double kGain = 1.5;  // 1/s: heading-error time constant of 2/3 s
-    const double braking = spec.max_yaw_accel > 0.0 ? std::sqrt(spec.max_yaw_accel * std::abs(e)) : spec.max_yaw_rate;
-    const double mag = std::min({spec.max_yaw_rate, kGain * std::abs(e), braking});
-    return std::copysign(mag, e);
   }
 };
 
