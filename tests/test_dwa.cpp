@@ -356,8 +356,8 @@ TEST(DwaDeadEnd, BrakesTowardFreeWaterWhenNothingIsAdmissible) {
 
 // ---------------------------------------------------------------- registry
 
-TEST(DwaRegistry, NamesTheFiveLocalPlanners) {
-  const std::vector<std::string> expect{"none", "dwa", "dwa-colregs", "dwa-dstar", "proposed"};
+TEST(DwaRegistry, NamesTheBuiltInLocalPlanners) {
+  const std::vector<std::string> expect{"none", "dwa", "dwa-colregs", "dwa-dstar", "proposed", "vo-colregs"};
   EXPECT_EQ(localPlannerNames(), expect);
   for (const auto& n : expect) EXPECT_EQ(makeLocalPlanner(n, ParamValues{})->name(), n);
   EXPECT_THROW(makeLocalPlanner("dwb", ParamValues{}), InputError);

@@ -15,6 +15,7 @@
 #include "usvplan/local/dwa.hpp"
 #include "usvplan/local/dwa_params.hpp"
 #include "usvplan/local/planner.hpp"
+#include "usvplan/local/vo_params.hpp"
 
 namespace usvplan {
 namespace {
@@ -77,6 +78,8 @@ Registry<LocalPlannerEntry>& localPlannerRegistry() {
                      {{"admissibility", {}}, {"heading", {}}, {"dstar", {}}, {"velocity", {}}}),
           paperVariant("proposed", "the paper's local planner: eq. 16 with D*, and the COLREGs filter",
                      {{"admissibility", {}}, {"colregs", {}}, {"heading", {}}, {"dstar", {}}, {"velocity", {}}}),
+          {"vo-colregs", "velocity obstacles with COLREGs sectors (Kuwata et al. 2014)", {},
+           {&VoParams::group(), &ColregsParams::group()}, &makeVoPlanner},
       });
   return registry;
 }

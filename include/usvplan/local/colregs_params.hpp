@@ -8,6 +8,7 @@
 #include "usvplan/local/colregs_params.def"  // the rows
 
 namespace usvplan {
-USVPLAN_PARAMETERS(ColregsParams, "colregs", "the COLREGs critic of dwa-colregs and proposed (src/local/critics.cpp)",
+USVPLAN_PARAMETERS(ColregsParams, "colregs",
+                   "the COLREGs critic of dwa-colregs and proposed (src/local/critics.cpp); vo-colregs's classification",
                    USVPLAN_COLREGS_PARAMS);
 }  // namespace usvplan

@@ -61,14 +61,14 @@ struct LocalPlannerEntry {
   bool paper{false};                     ///< one of the paper's four variants (Table 6)
 };
 
-/// Every local planner: the built-in ones (src/local/registry.cpp: the path follower and the
-/// paper's four DWA variants, four critic lists), then those registered.
+/// Every local planner: the built-in ones (src/local/registry.cpp: the path follower, the
+/// paper's four DWA variants (four critic lists) and the velocity-obstacle peer), then those registered.
 Registry<LocalPlannerEntry>& localPlannerRegistry();
 /// One line, for a local planner defined outside the library (a test, a program of one's own).
 inline const LocalPlannerEntry& registerLocalPlanner(LocalPlannerEntry entry) {
   return localPlannerRegistry().add(std::move(entry));
 }
-/// The registry's names (the CLI's --local): none, dwa, dwa-colregs, dwa-dstar, proposed, ...
+/// The registry's names (the CLI's --local): none, dwa, dwa-colregs, dwa-dstar, proposed, vo-colregs, ...
 std::vector<std::string> localPlannerNames();
 /// A local planner by name: one the scenario defines (`local_planners:`), else a registered
 /// one. Throws InputError for an unknown name (listing the known ones) or critic.
@@ -84,5 +84,9 @@ std::unique_ptr<LocalPlanner> makeDwaPlanner(const std::string& name, const std:
 /// The pure path follower (`--local none`): steers at the lookahead point at full speed,
 /// crabbing against the current, and ignores every ship.
 std::unique_ptr<LocalPlanner> makePathFollower(const ParamValues& params);
+
+/// The velocity-obstacle planner with COLREGs sectors (`--local vo-colregs`, Kuwata et al.
+/// 2014; src/local/velocity_obstacle.cpp): a peer of the DWA on the encounter benchmark.
+std::unique_ptr<LocalPlanner> makeVoPlanner(const ParamValues& params);
 
 }  // namespace usvplan
