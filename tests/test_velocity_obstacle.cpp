@@ -71,6 +71,21 @@ TEST(VoColregs, HeadOnTurnsToStarboardAndPassesPortToPort) {
   EXPECT_LT(turns.port, 10.0 * kPi / 180) << "turned to port";
 }
 
+TEST(VoColregs, HeadOnJustToStarboardIsPassedPortToPortWherePlainVoPassesStarboardToStarboard) {
+  // The ship's track 15 m to our starboard: the cheapest way out of its VO is to port, which the
+  // COLREGs sector forbids. With no ship classified (vo_colregs_range 0) the plain VO takes it.
+  const std::filesystem::path file =
+      std::filesystem::path(USVPLAN_SOURCE_DIR) / "scenarios" / "encounters" / "headon-offset-starboard.yaml";
+  Scenario s = loadScenario(file);
+  const SimResult colregs = sail(s);
+  EXPECT_EQ(colregs.collisions, 0);
+  EXPECT_EQ(record(colregs, "TS1").side, "port");
+  s.params.set("vo_colregs_range", 0);
+  const SimResult plain = sail(s);
+  EXPECT_EQ(plain.collisions, 0);
+  EXPECT_EQ(record(plain, "TS1").side, "starboard");
+}
+
 TEST(VoColregs, CrossingGiveWayPassesAsternAndNeverCrossesAhead) {
   // Imazu 2: a ship on our starboard bow (45 deg) heading west along y = 0, on a collision course.
   const Scenario s = imazu(2);
