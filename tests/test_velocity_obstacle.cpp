@@ -182,6 +182,28 @@ TEST(VoColregs, FollowsThePathWhenNoShipIsAThreat) {
   EXPECT_EQ(b.note, "head-on TS1");
 }
 
+TEST(VoColregs, TurnsAwayFromAnInflatedIslandWithinItsHorizonOnly) {
+  // An island across the track 60 m ahead: 6 s at 10 m/s, inside the 20 s island horizon.
+  Scenario s;
+  s.bounds = {{-2000, -2000}, {2000, 2000}};
+  s.current = std::make_shared<UniformField>(Vec2{});
+  const auto model = makeKinematicModel(s.vessel);
+  auto island = [&](double x0) {
+    const Polygon box{{x0, -30}, {x0 + 100, -30}, {x0 + 100, 30}, {x0, 30}};
+    s.islands = ObstacleMap({box});
+    s.inflated_islands = s.islands;
+  };
+  island(60);
+  auto vo = makeLocalPlanner("vo-colregs", s.params);
+  const LocalDecision near = vo->decide(context(s, *model, ownAt({0, 0}, 0, 10), {40, 0}, {}));
+  EXPECT_GT(std::abs(near.command.r), 0.1) << "held on toward the island";
+  island(300);  // 30 s away: beyond the horizon, the path is followed
+  auto vo2 = makeLocalPlanner("vo-colregs", s.params);
+  const LocalDecision far = vo2->decide(context(s, *model, ownAt({0, 0}, 0, 10), {40, 0}, {}));
+  EXPECT_DOUBLE_EQ(far.command.r, 0.0);
+  EXPECT_DOUBLE_EQ(far.command.u, 10.0);
+}
+
 TEST(VoColregs, WorksWithTheThreeDofModel) {
   Scenario s = imazu(1);
   s.vessel.model.enabled = true;
