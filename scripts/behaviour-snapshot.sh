@@ -30,7 +30,7 @@ out=$2
 mkdir -p "$out"
 scenes="$root/scenarios"
 planners="astar astar-bspline astar-time rrt rrtstar coc-rrtstar reference ompl-rrtstar ompl-informed-rrtstar ompl-bitstar"
-locals="none dwa dwa-colregs dwa-dstar proposed"
+locals="none dwa dwa-colregs dwa-dstar proposed vo-colregs"
 
 cases=()
 for p in $planners; do cases+=("plan-scene1-$p|plan $scenes/scene1-currents.yaml --planner $p --seed 1"); done
