@@ -103,7 +103,7 @@ Vec2 pathAhead(const LocalContext& ctx, double ahead) {
   double left = std::max(ahead, distance(at, ctx.lookahead));
   for (; i < path->size(); ++i) {
     const double leg = distance(at, (*path)[i]);
-    if (leg >= left) return at + ((*path)[i] - at) * (left / leg);
+    if (leg >= left) return leg > 0.0 ? at + ((*path)[i] - at) * (left / leg) : at;
     left -= leg;
     at = (*path)[i];
   }
@@ -289,7 +289,7 @@ LocalDecision VoPlanner::decide(const LocalContext& ctx) {
   // The preferred velocity: service speed, the heading that holds the track to the lookahead;
   // during an encounter, to the path vo_preferred_distance ahead instead. 40 m ahead, a 60 m
   // avoidance offset turns the preferred heading 56 deg back toward the path, and the cheapest
-  // velocity outside a VO is then one that runs back across the other ship's track or beside it.
+  // velocity outside a VO is then one that turns back toward the path alongside the other ship.
   const bool encounter = std::any_of(duties.begin(), duties.end(), [](const ShipDuty& d) { return d.duty != Duty::None; });
   const Vec2 target = encounter ? pathAhead(ctx, p_.vo_preferred_distance) : ctx.lookahead;
   const Vec2 to = target - ctx.own.position;
@@ -313,7 +313,7 @@ LocalDecision VoPlanner::decide(const LocalContext& ctx) {
   });
   const auto standing = std::find_if(duties.begin(), duties.end(), [](const ShipDuty& d) { return d.duty == Duty::StandOn; });
   if (standing != duties.end()) {
-    LatchedEncounter& e = *standing->e;
+    LatchedEncounter& e = *standing->e;  // the first stand-on ship's course and speed are the ones kept
     if (!acting) {
       if (e.suspended) {
         e.held_heading = ctx.own.heading;
