@@ -119,7 +119,7 @@ Summary summarise(const Scenario& s) {
   if (sum.current.variation && sum.current.variation->peak_hi > s.vessel.speed)
     sum.warnings.push_back(fmt::format("current.variation.peak_speed reaches {} m/s, faster than the vessel's {} m/s",
                                        sum.current.variation->peak_hi, s.vessel.speed));
-  if (sum.line.length <= s.goal.tolerance && !(s.mission && s.mission->return_to_start))
+  if (sum.line.length <= s.goal.tolerance && !(s.mission && s.mission->return_to_start) && s.fleet.empty())
     sum.warnings.push_back("the start is already within the goal tolerance");
   return sum;
 }
@@ -135,6 +135,18 @@ json missionJson(const Scenario& s) {
     targets.push_back({{"name", t.name}, {"position", point(t.position)}, {"tolerance", t.tolerance}, {"dwell", t.dwell}});
   return {{"targets", targets}, {"order", s.mission->optimise ? "optimise" : "given"},
           {"return_to_start", s.mission->return_to_start}};
+}
+
+/// The fleet as the scenario gives it (docs/fleet.md), and the mission's objective.
+json fleetJson(const Scenario& s) {
+  json vessels = json::array();
+  for (const FleetVessel& f : s.fleet)
+    vessels.push_back({{"name", f.name},
+                       {"start", {{"position", point(f.start.position)}, {"heading", f.start.heading}, {"heading_given", f.heading_given}}},
+                       {"vessel", {{"speed", f.vessel.speed}, {"model", f.vessel.model.enabled ? "3dof" : "kinematic"}, {"radius", f.vessel.radius}}},
+                       {"goal", f.goal ? json{{"position", point(f.goal->position)}, {"tolerance", f.goal->tolerance}} : json(nullptr)}});
+  return {{"vessels", vessels},
+          {"objective", s.mission && s.mission->objective == MissionObjective::Total ? "total" : "makespan"}};
 }
 
 json toJson(const Scenario& s, const Summary& sum) {
@@ -154,7 +166,7 @@ json toJson(const Scenario& s, const Summary& sum) {
   if (const auto& v = sum.current.variation)
     current["variation"] = {{"center_jitter", v->center_jitter}, {"peak_speed", {v->peak_lo, v->peak_hi}},
                             {"period", v->period}, {"seed", v->seed}};
-  return {
+  json j = {
       {"valid", true},
       {"file", s.file.string()},
       {"name", s.name},
@@ -179,6 +191,8 @@ json toJson(const Scenario& s, const Summary& sum) {
       {"notes", s.notes},
       {"warnings", sum.warnings},
   };
+  if (!s.fleet.empty()) j["fleet"] = fleetJson(s);
+  return j;
 }
 
 void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
@@ -199,11 +213,25 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
   }
   if (s.mission) {
     const MissionSpec& m = *s.mission;
-    out << fmt::format("mission   {} targets, order {}, ends {}\n", m.targets.size(), m.optimise ? "optimise" : "given",
-                       m.return_to_start ? "back at the start" : "at the goal");
+    if (s.fleet.empty())
+      out << fmt::format("mission   {} targets, order {}, ends {}\n", m.targets.size(), m.optimise ? "optimise" : "given",
+                         m.return_to_start ? "back at the start" : "at the goal");
+    else
+      out << fmt::format("mission   {} targets shared by the fleet, objective {}{}\n", m.targets.size(),
+                         m.objective == MissionObjective::Total ? "total" : "makespan",
+                         m.return_to_start ? ", every vessel back at its start" : "");
     for (const MissionTarget& t : m.targets)
       out << fmt::format("          {} ({}, {}), tolerance {} m{}\n", t.name, t.position.x, t.position.y, t.tolerance,
                          t.dwell > 0 ? fmt::format(", dwell {} s", t.dwell) : "");
+  }
+  for (std::size_t i = 0; i < s.fleet.size(); ++i) {
+    const FleetVessel& f = s.fleet[i];
+    const std::string end = f.goal ? fmt::format("goal ({}, {}) tolerance {} m", f.goal->position.x, f.goal->position.y,
+                                                 f.goal->tolerance)
+                                   : (s.mission && s.mission->return_to_start ? "back at its start" : "ends at its last target");
+    out << fmt::format("{}{}: ({}, {}), heading {:.4f} rad{}, {} m/s, {} model, radius {} m, {}\n", i == 0 ? "fleet     " : "          ",
+                       f.name, f.start.position.x, f.start.position.y, f.start.heading, f.heading_given ? "" : " (default)",
+                       f.vessel.speed, f.vessel.model.enabled ? "3-DOF" : "kinematic", f.vessel.radius, end);
   }
   const CurrentSummary& c = sum.current;
   std::string kind = c.kind;

@@ -438,6 +438,10 @@ struct Draft {
   std::vector<Where> ship_name_where;
   std::vector<Where> target_where;  ///< mission.targets[i] (or the GPX file's point)
   bool has_goal{false};
+  bool has_start{false};
+  // fleet
+  std::vector<Where> fleet_name_where, fleet_start_where, fleet_goal_where;
+  Where fleet_where;
 };
 
 Bounds readBounds(const Value& v) {
@@ -473,9 +477,10 @@ void readGoal(const Value& v, Draft& d) {
   if (auto t = m.get("tolerance")) d.s.goal.tolerance = t->positive();
 }
 
-void readVessel(const Value& v, VesselSpec& out) {
+/// `merged`: a fleet vessel's block, every key optional and merged over `out` (the scenario's).
+void readVessel(const Value& v, VesselSpec& out, bool merged = false) {
   const MapReader m = v.map({"speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "radius", "model", "preset"});
-  out.speed = m.need("speed").positive();
+  if (!merged || m.has("speed")) out.speed = m.need("speed").positive();
   if (auto x = m.get("max_yaw_rate")) out.max_yaw_rate = x->positive();
   if (auto x = m.get("max_accel")) out.max_accel = x->positive();
   if (auto x = m.get("max_yaw_accel")) out.max_yaw_accel = x->positive();
@@ -705,12 +710,71 @@ void readLocalPlanners(const Value& v, std::vector<LocalPlannerDefinition>& out)
   }
 }
 
+/// `fleet:` (docs/scenario-format.md, "fleet"): each vessel's name, start, vessel keys merged over
+/// the scenario's `vessel`, and goal. Read after `vessel` (the base) and the goal (whose tolerance
+/// is a vessel goal's default).
+void readFleet(const Value& v, Draft& d) {
+  d.fleet_where = v.where();
+  const std::vector<Value> items = v.items();
+  if (items.empty()) v.fail("a fleet needs at least one vessel (leave fleet out for one vessel)");
+  std::map<std::string, std::size_t> seen;
+  for (const Value& item : items) {
+    const MapReader m = item.map({"name", "start", "vessel", "goal"});
+    FleetVessel f;
+    Where name_where = item.where();
+    if (auto name = m.get("name")) {
+      f.name = name->text();
+      if (f.name.empty()) name->fail("must not be empty");
+      name_where = name->where();
+    } else {
+      f.name = fmt::format("V{}", d.s.fleet.size() + 1);
+    }
+    if (const auto [it, fresh] = seen.emplace(f.name, d.s.fleet.size()); !fresh)
+      failAt(item.ctx(), name_where,
+             fmt::format("duplicate vessel name \"{}\" (also fleet[{}])", f.name, it->second));
+    const MapReader st = m.need("start").map({"position", "heading"});
+    const Value pos = st.need("position");
+    f.start.position = pos.point();
+    if (auto h = st.get("heading")) {
+      f.start.heading = readHeading(*h);
+      f.heading_given = true;
+    }
+    f.vessel = d.s.vessel;
+    if (auto x = m.get("vessel")) readVessel(*x, f.vessel, /*merged=*/true);
+    Where goal_where = item.where();
+    if (auto g = m.get("goal")) {
+      const MapReader gm = g->map({"position", "tolerance"});
+      const Value gp = gm.need("position");
+      GoalSpec goal;
+      goal.position = gp.point();
+      goal.tolerance = d.s.goal.tolerance;
+      if (auto t = gm.get("tolerance")) goal.tolerance = t->positive();
+      f.goal = goal;
+      goal_where = gp.where();
+    }
+    d.fleet_name_where.push_back(name_where);
+    d.fleet_start_where.push_back(pos.where());
+    d.fleet_goal_where.push_back(goal_where);
+    d.s.fleet.push_back(std::move(f));
+  }
+}
+
 /// `mission:` targets in metres, or in degrees with the scenario's origin, or from a GPX file's
 /// route points (else its waypoints), names kept (docs/scenario-format.md, "mission").
 void readMission(const Value& v, const Ctx& ctx, Draft& d) {
-  const MapReader m = v.map({"targets", "targets_file", "order", "return_to_start"});
+  const MapReader m = v.map({"targets", "targets_file", "order", "return_to_start", "objective"});
   MissionSpec spec;
-  if (auto x = m.get("order")) spec.optimise = x->choice({"given", "optimise"}) == "optimise";
+  const bool fleet = !d.s.fleet.empty();
+  if (auto x = m.get("order")) {
+    spec.optimise = x->choice({"given", "optimise"}) == "optimise";
+    if (fleet && !spec.optimise)
+      x->fail("a fleet shares the targets out and orders each vessel's share: order: given does not apply (use optimise, or leave order out)");
+  }
+  if (fleet) spec.optimise = true;
+  if (auto x = m.get("objective")) {
+    if (!fleet) x->fail("applies to a fleet only (the allocation among several vessels): add fleet: [...] or leave objective out");
+    spec.objective = x->choice({"makespan", "total"}) == "total" ? MissionObjective::Total : MissionObjective::Makespan;
+  }
   if (auto x = m.get("return_to_start")) {
     if (!x->node().IsScalar() || (x->node().Scalar() != "true" && x->node().Scalar() != "false"))
       x->fail("expected true or false");
@@ -764,8 +828,13 @@ void readMission(const Value& v, const Ctx& ctx, Draft& d) {
   for (std::size_t i = 0; i < spec.targets.size(); ++i)
     if (!seen.emplace(spec.targets[i].name, i).second)
       failAt(ctx, d.target_where[i], fmt::format("duplicate target name \"{}\"", spec.targets[i].name));
-  if (spec.return_to_start && d.has_goal)
+  if (spec.return_to_start && d.has_goal && !fleet)
     failAt(ctx, d.goal_where, "with mission.return_to_start: true the voyage ends at the start: leave goal out");
+  if (spec.return_to_start)
+    for (std::size_t i = 0; i < d.s.fleet.size(); ++i)
+      if (d.s.fleet[i].goal)
+        failAt(ctx, d.fleet_goal_where[i],
+               "with mission.return_to_start: true every vessel ends back at its own start: leave the vessel's goal out");
   d.s.mission = std::move(spec);
 }
 
@@ -911,13 +980,56 @@ void checkPlacement(const Ctx& ctx, const Draft& d, Vec2 p, const Where& where) 
   failAt(ctx, where, problem);
 }
 
+/// The fleet's cross-checks (names against ships, something to sail) and its defaults: a heading
+/// not given is the bearing of the vessel's goal (of the nearest target without one; the fleet
+/// code re-aims it at the first target of its share), and a scenario without its own start
+/// (goal) takes the first vessel's.
+void finishFleet(const Ctx& ctx, Draft& d) {
+  Scenario& s = d.s;
+  if (s.fleet.empty()) return;
+  for (std::size_t i = 0; i < s.fleet.size(); ++i) {
+    FleetVessel& f = s.fleet[i];
+    for (const Ship& ship : s.ships)
+      if (ship.name == f.name)
+        failAt(ctx, d.fleet_name_where[i],
+               fmt::format("\"{}\" is also a ship's name: to each vessel the others are traffic, so names must differ", f.name));
+    if (!f.goal && !s.mission)
+      failAt(ctx, d.fleet_start_where[i],
+             fmt::format("fleet vessel \"{}\" has no goal and the scenario no mission: it would have nothing to sail "
+                         "(give it a goal, or add mission.targets to share)", f.name));
+    if (!f.heading_given) {
+      std::optional<Vec2> aim;
+      if (f.goal) aim = f.goal->position;
+      else if (s.mission && !s.mission->return_to_start) {
+        for (const MissionTarget& t : s.mission->targets)
+          if (!aim || distance(t.position, f.start.position) < distance(*aim, f.start.position)) aim = t.position;
+      } else if (s.mission) {
+        aim = s.mission->targets.front().position;
+      }
+      f.start.heading = aim && distance(*aim, f.start.position) > 0.0 ? (*aim - f.start.position).angle() : 0.0;
+    }
+  }
+  if (!d.has_start) s.start = s.fleet.front().start;
+  if (!d.has_goal) {
+    s.goal.position = s.fleet.front().goal ? s.fleet.front().goal->position : s.fleet.front().start.position;
+    if (s.fleet.front().goal) s.goal.tolerance = s.fleet.front().goal->tolerance;
+  }
+  if (d.has_start || d.has_goal)
+    s.notes.push_back("fleet: the scenario's own start/goal are not sailed; each vessel sails from its fleet[i].start "
+                      "to its fleet[i].goal (or its last target)");
+}
+
 Scenario finish(Draft& d, const Ctx& ctx) {
   Scenario& s = d.s;
   s.current = buildCurrent(d);
   s.islands = ObstacleMap(d.islands);
   s.inflated_islands = s.islands.inflated(s.inflation);
-  checkPlacement(ctx, d, s.start.position, d.start_where);
-  checkPlacement(ctx, d, s.goal.position, d.goal_where);
+  if (d.has_start) checkPlacement(ctx, d, s.start.position, d.start_where);
+  if (d.has_goal || s.fleet.empty()) checkPlacement(ctx, d, s.goal.position, d.goal_where);
+  for (std::size_t i = 0; i < s.fleet.size(); ++i) {
+    checkPlacement(ctx, d, s.fleet[i].start.position, d.fleet_start_where[i]);
+    if (s.fleet[i].goal) checkPlacement(ctx, d, s.fleet[i].goal->position, d.fleet_goal_where[i]);
+  }
   if (s.mission)
     for (std::size_t i = 0; i < s.mission->targets.size(); ++i)
       checkPlacement(ctx, d, s.mission->targets[i].position, d.target_where[i]);
@@ -932,6 +1044,7 @@ Scenario finish(Draft& d, const Ctx& ctx) {
       failAt(ctx, d.ship_name_where[i],
              fmt::format("duplicate ship name \"{}\" (also at {})", s.ships[i].name, d.ship_name_where[it->second].path));
   }
+  finishFleet(ctx, d);
   return std::move(s);
 }
 
@@ -940,7 +1053,7 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   if (!root_node.IsMap()) root.fail("expected a mapping of scenario keys at the top level, got " + describe(root_node));
   const MapReader m = root.map({"format", "name", "description", "bounds", "start", "goal", "vessel", "current",
                                 "obstacles", "ships", "origin", "planner", "local_planners", "mission", "coastlines", "ais",
-                                "sensing"},
+                                "sensing", "fleet"},
                                /*check_unknown=*/false);
   // The format comes first: a newer file's keys are unknown to us because of its format.
   const Value format = m.need("format");
@@ -954,7 +1067,14 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   d.s.name = m.has("name") ? m.get("name")->text() : fs::path(ctx.file).stem().string();
   if (auto x = m.get("description")) d.s.description = x->text();
   d.s.bounds = readBounds(m.need("bounds"));
-  readStart(m.need("start"), d);
+  // With a fleet each vessel has its own start and goal: the scenario's may be left out.
+  const auto fleet = m.get("fleet");
+  if (auto st = m.get("start")) {
+    readStart(*st, d);
+    d.has_start = true;
+  } else if (!fleet) {
+    (void)m.need("start");
+  }
   // The goal may be left out when the mission returns to the start (checked in readMission).
   const auto mission = m.get("mission");
   const bool returns = mission && mission->node().IsMap() && mission->node()["return_to_start"] &&
@@ -963,13 +1083,14 @@ Scenario readScenario(const YAML::Node& root_node, const Ctx& ctx) {
   if (auto g = m.get("goal")) {
     readGoal(*g, d);
     d.has_goal = true;
-  } else if (!returns) {
+  } else if (!returns && !fleet) {
     (void)m.need("goal");
   } else {
     d.s.goal.position = d.s.start.position;
     d.goal_where = d.start_where;
   }
   readVessel(m.need("vessel"), d.s.vessel);
+  if (fleet) readFleet(*fleet, d);
   RealDataKeys real;
   if (auto x = m.get("current")) readCurrent(*x, d, real.grid);
   if (auto x = m.get("obstacles")) readObstacles(*x, d);

@@ -20,6 +20,9 @@ std::string Scenario::placementProblem(Vec2 p) const {
 }
 
 Scenario Scenario::withStartGoal(std::optional<Vec2> new_start, std::optional<Vec2> new_goal) const {
+  if (!fleet.empty() && (new_start || new_goal))
+    throw InputError(file.string(), new_start ? "--start" : "--goal",
+                     "a fleet's vessels have their own starts and goals (fleet[i].start, fleet[i].goal): edit the scenario");
   Scenario out = *this;
   // The start heading is kept as the scenario gives it: a moved start says nothing about heading.
   if (new_start) {

@@ -42,6 +42,16 @@ struct LocalPlannerDefinition {
   std::vector<CriticUse> critics;  ///< in the order they run: vetoes first
 };
 
+/// One vessel of a fleet (`fleet:`, docs/scenario-format.md and docs/fleet.md): its own start,
+/// its vessel (the scenario's `vessel` with the entry's keys merged over it) and its own goal.
+struct FleetVessel {
+  std::string name;
+  Pose start;                  ///< heading: as given, else see heading_given
+  bool heading_given{false};   ///< false: the bearing of its first point to make for (its first target, else its goal)
+  VesselSpec vessel;
+  std::optional<GoalSpec> goal;  ///< absent: the vessel ends at its last target (or at its start with return_to_start)
+};
+
 struct GeoOrigin {
   double lat{0}, lon{0};
 };
@@ -76,6 +86,10 @@ struct Scenario {
   std::vector<LocalPlannerDefinition> local_planners;
   /// The `mission:` block: targets between start and goal (absent: start to goal, as always).
   std::optional<MissionSpec> mission;
+  /// The `fleet:` block: several vessels sharing the mission's targets (empty: one vessel, the
+  /// scenario's start, goal and vessel, as always). With a fleet, `start` and `goal` above are
+  /// the first vessel's when the file leaves them out, and no fleet code reads them.
+  std::vector<FleetVessel> fleet;
 
   /// Copy with another start/goal (CLI --start/--goal); validated by the loader's rules.
   Scenario withStartGoal(std::optional<Vec2> start, std::optional<Vec2> goal) const;
