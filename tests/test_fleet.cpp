@@ -3,6 +3,7 @@
 // traffic to each other (head-on: both to starboard), determinism, and the scenarios without a
 // fleet left as they were.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -165,6 +166,161 @@ TEST(FleetScenario, ScenarioStartAndGoalMayStayAndAreNotedAsNotSailed) {
   EXPECT_NE(s.notes.back().find("not sailed"), std::string::npos) << s.notes.back();
   // --start on a fleet is refused: the vessels have their own.
   EXPECT_THROW((void)s.withStartGoal(Vec2(1, 1), std::nullopt), InputError);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The allocation through the scenario path
+
+/// A random fleet scenario on kFleet's map: m vessels (own speeds, some with goals), k targets
+/// (some with dwells), in free water; return_to_start for every vessel when `returns`.
+std::string randomFleetYaml(Rng& rng, int m, int k, bool total, bool returns) {
+  auto freePoint = [&] {
+    for (;;) {
+      const Vec2 p{rng.uniform(-280, 280), rng.uniform(-280, 280)};
+      if (std::abs(p.x) > 60 || std::abs(p.y) > 60) return p;
+    }
+  };
+  auto xy = [](Vec2 p) { return fmt::format("[{:.1f}, {:.1f}]", p.x, p.y); };
+  std::string y = kFleet.substr(0, kFleet.find("fleet:")) + "fleet:\n";
+  for (int v = 0; v < m; ++v) {
+    y += fmt::format("  - {{name: V{}, start: {{position: {}}}, vessel: {{speed: {:.2f}}}", v, xy(freePoint()), rng.uniform(2.0, 6.0));
+    if (!returns && rng.chance(0.5)) y += fmt::format(", goal: {{position: {}}}", xy(freePoint()));
+    y += "}\n";
+  }
+  y += fmt::format("mission:\n  objective: {}\n  return_to_start: {}\n  targets:\n", total ? "total" : "makespan",
+                   returns ? "true" : "false");
+  for (int t = 0; t < k; ++t)
+    y += fmt::format("    - {{name: T{}, position: {}, dwell: {:.1f}}}\n", t + 1, xy(freePoint()),
+                     rng.chance(0.3) ? rng.uniform(1.0, 30.0) : 0.0);
+  return y;
+}
+
+struct Brute {
+  double makespan{mission_test::kInf}, total{mission_test::kInf};
+};
+
+/// Every assignment of the targets to vessels, every order of each vessel's share
+/// (mission_test::bruteForceCost), on the matrices the scenario path built.
+Brute bruteForceFleet(const Scenario& s, const FleetAllocation& a) {
+  const int m = static_cast<int>(s.fleet.size()), k = static_cast<int>(s.mission->targets.size());
+  std::vector<mission::OrderProblem> p;
+  for (int v = 0; v < m; ++v) {
+    mission::OrderProblem o;
+    o.times = a.matrices[static_cast<std::size_t>(v)];
+    for (const MissionTarget& t : s.mission->targets) o.dwell.push_back(t.dwell);
+    o.end = s.mission->return_to_start ? mission::EndMode::ReturnToStart
+            : s.fleet[static_cast<std::size_t>(v)].goal ? mission::EndMode::Goal
+                                                        : mission::EndMode::FreeEnd;
+    p.push_back(o);
+  }
+  Brute best;
+  const bool total = s.mission->objective == MissionObjective::Total;
+  std::vector<int> owner(static_cast<std::size_t>(k), 0);
+  for (;;) {
+    double mk = 0.0, tot = 0.0;
+    for (int v = 0; v < m; ++v) {
+      std::vector<int> share;
+      for (int t = 0; t < k; ++t)
+        if (owner[static_cast<std::size_t>(t)] == v) share.push_back(t + 1);
+      const double c = mission_test::bruteForceCost(p[static_cast<std::size_t>(v)], share);
+      mk = std::max(mk, c);
+      tot += c;
+    }
+    const bool better = total ? tot < best.total
+                              : (mk < best.makespan - 1e-9 || (std::abs(mk - best.makespan) <= 1e-9 && tot < best.total));
+    if (better) best = {mk, tot};
+    int i = 0;
+    while (i < k && ++owner[static_cast<std::size_t>(i)] == m) owner[static_cast<std::size_t>(i++)] = 0;
+    if (i == k) break;
+  }
+  return best;
+}
+
+TEST(FleetAllocationScenario, EqualsBruteForceOnRandomSmallScenarios) {
+  int instances = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Rng rng(seed);
+    const int m = 2 + static_cast<int>(seed % 2), k = 1 + static_cast<int>(seed % 6);
+    const bool total = seed % 3 == 0, returns = seed % 5 == 0;
+    const std::string yaml = randomFleetYaml(rng, m, k, total, returns);
+    SCOPED_TRACE(yaml);
+    const Scenario s = fromString(yaml);
+    const FleetAllocation a = allocateFleet(s);
+    ASSERT_EQ(a.result.status, mission::SolveStatus::Solved) << a.result.message;
+    EXPECT_TRUE(a.result.proven_optimal);
+    const Brute b = bruteForceFleet(s, a);
+    EXPECT_NEAR(a.result.makespan, b.makespan, 1e-6 * b.makespan) << "objective " << (total ? "total" : "makespan");
+    EXPECT_NEAR(a.result.total, b.total, 1e-6 * b.total);
+    // Every target to exactly one vessel, and each vessel's reported time is its share's cost.
+    std::vector<int> seen(static_cast<std::size_t>(k), 0);
+    for (std::size_t v = 0; v < a.orders.size(); ++v)
+      for (std::size_t t : a.orders[v]) ++seen[t];
+    EXPECT_EQ(seen, std::vector<int>(static_cast<std::size_t>(k), 1));
+    ++instances;
+  }
+  EXPECT_EQ(instances, 12);
+}
+
+TEST(FleetAllocationScenario, EachVesselsMatrixHasItsOwnStartAndSpeed) {
+  // Still water, free lines: the lattice times are distance / own speed, a little more for the
+  // lattice's 16 directions. B sails at 4 m/s, A at 5 m/s, from their own starts.
+  const Scenario s = fromString(kFleet);
+  const FleetAllocation a = allocateFleet(s);
+  ASSERT_EQ(a.matrices.size(), 3u);
+  EXPECT_EQ(a.matrices[0].size(), 7u);  // A: start + 6 targets, free end
+  EXPECT_EQ(a.matrices[1].size(), 8u);  // B: + its goal
+  const Vec2 t6{60, -240};
+  const double dA = distance(Vec2(-250, -250), t6), dB = distance(Vec2(250, -250), t6);
+  EXPECT_GE(a.matrices[0][0][6], dA / 5.0 - 1e-9);
+  EXPECT_LE(a.matrices[0][0][6], dA / 5.0 * 1.05);
+  EXPECT_GE(a.matrices[1][0][6], dB / 4.0 - 1e-9);
+  EXPECT_LE(a.matrices[1][0][6], dB / 4.0 * 1.05);
+  EXPECT_GT(a.matrices[1][1][2], a.matrices[0][1][2]);  // the same leg T1 -> T2, slower for B
+}
+
+// ---------------------------------------------------------------------------------------------
+// The plan
+
+TEST(FleetPlan, EveryVesselSailsItsShareFromItsStartToItsEnd) {
+  const Scenario s = fromString(kFleet);
+  const FleetPlan p = planFleet(s, "astar-time", PlanRequest{}, 1);
+  ASSERT_TRUE(p.feasible) << p.message;
+  ASSERT_EQ(p.vessels.size(), 3u);
+  std::vector<int> seen(6, 0);
+  double makespan = 0.0, total = 0.0;
+  for (std::size_t v = 0; v < 3; ++v) {
+    const FleetVesselPlan& vp = p.vessels[v];
+    SCOPED_TRACE(vp.name);
+    for (std::size_t t : vp.order) ++seen[t];
+    ASSERT_FALSE(vp.voyage.path.empty());
+    EXPECT_EQ(vp.voyage.path.front(), s.fleet[v].start.position);
+    const Vec2 end = s.fleet[v].goal ? s.fleet[v].goal->position : s.mission->targets[vp.order.back()].position;
+    EXPECT_LE(distance(vp.voyage.path.back(), end), 8.0 + 1e-6);
+    if (vp.mission) {
+      EXPECT_EQ(vp.mission->legs.size(), vp.order.size() + (s.fleet[v].goal ? 1 : 0));
+      // The planned voyage's time is legs + dwells, the last target's dwell too when it ends there.
+      double dwell = 0.0;
+      for (std::size_t t : vp.order) dwell += s.mission->targets[t].dwell;
+      EXPECT_NEAR(vp.total_time, vp.voyage.sailing_time + dwell, 1e-6);
+    }
+    makespan = std::max(makespan, vp.total_time);
+    total += vp.total_time;
+  }
+  EXPECT_EQ(seen, std::vector<int>(6, 1));
+  EXPECT_DOUBLE_EQ(p.makespan, makespan);
+  EXPECT_DOUBLE_EQ(p.total_time, total);
+  // The JSON: every vessel with its order by name, the fleet's figures, the single-vessel keys kept.
+  const nlohmann::json j = fleetPlanToJson(s, p, PlanJsonOptions{false, std::nullopt});
+  for (const char* key : {"planner", "feasible", "path", "path_length", "sailing_time", "iterations", "message", "fleet",
+                          "makespan", "total_time", "allocation"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("compute_time"));
+  ASSERT_EQ(j["fleet"].size(), 3u);
+  EXPECT_EQ(j["fleet"][1]["name"], "B");
+  EXPECT_EQ(j["fleet"][1]["order"].size(), p.vessels[1].order.size());
+  EXPECT_DOUBLE_EQ(j["makespan"].get<double>(), p.makespan);
+  EXPECT_EQ(j["allocation"]["method"], "subset DP");
+  EXPECT_TRUE(j["allocation"]["proven_optimal"].get<bool>());
 }
 
 }  // namespace

@@ -27,6 +27,8 @@
 #include "usvplan/sim/simulator.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
+#include "usvplan/mission/fleet.hpp"
+#include "usvplan/report/fleet_json.hpp"
 #include "usvplan/report/mission_json.hpp"
 #include "usvplan/report/plan_json.hpp"
 #include "usvplan/report/plot.hpp"
@@ -149,6 +151,72 @@ void printSummary(const Scenario& s, const PlanOptions& o, const std::vector<Pla
   }
 }
 
+/// The allocation and each vessel's voyage (docs/fleet.md, "Outputs").
+std::string fleetSummary(const Scenario& s, const FleetPlan& f, std::uint64_t seed) {
+  const mission::FleetResult& a = f.allocation.result;
+  std::string out = fmt::format("{}: fleet of {}, {} target(s), seed {}\n", s.name, s.fleet.size(),
+                                s.mission ? s.mission->targets.size() : 0, seed);
+  for (const FleetVesselPlan& v : f.vessels) {
+    std::string order = "start";
+    for (std::size_t t : v.order) order += " -> " + s.mission->targets[t].name;
+    if (v.mission && v.mission->points.back().name == "goal") order += " -> goal";
+    else if (v.mission && s.mission->return_to_start) order += " -> start";
+    else if (!v.mission && v.sails) order += " -> goal";
+    out += fmt::format("  {:<10} {:>9} s ({} s sailing, {} m){}: {}\n", v.name, fixed(v.total_time, 2),
+                       fixed(v.voyage.sailing_time, 2), fixed(v.voyage.path_length, 1),
+                       v.voyage.feasible ? "" : " INFEASIBLE", v.sails ? order : "stays at its start");
+  }
+  out += fmt::format("  makespan {} s, total {} s (planned legs)\n", fixed(f.makespan, 2), fixed(f.total_time, 2));
+  if (s.mission)
+    out += fmt::format("  allocation by {} ({}): {} {} s on the matrices, lower bound {} s, gap {}%{}; CPU {} s matrices + {} s "
+                       "allocation\n",
+                       mission::methodName(a.method), a.objective == mission::FleetObjective::Total ? "total" : "makespan",
+                       a.objective == mission::FleetObjective::Total ? "total" : "makespan", fixed(a.objectiveValue(), 2),
+                       fixed(a.lower_bound, 2), fixed(100.0 * a.gap(), 2), a.proven_optimal ? ", proven optimal" : "",
+                       fixed(f.allocation.matrix_cpu, 3), fixed(a.cpu_seconds, 4));
+  if (!f.allocation.note.empty()) out += "  note: " + f.allocation.note + "\n";
+  return out;
+}
+
+/// `plan` on a scenario with `fleet:`: one planner, the allocation, every vessel's voyage.
+int runFleetPlan(const PlanOptions& o, const Scenario& scenario, const std::vector<std::string>& names) {
+  if (names.size() != 1) throw InputError("", "--planner", "a fleet is planned with one planner at a time");
+  if (o.gap) throw InputError("", "--gap", "is not measured for a fleet");
+  if (!o.export_file.empty()) throw InputError("", "--export", "exports one vessel's route; a fleet's is not exported yet");
+  PlanRequest request = voyagePlanRequest(scenario);
+  request.budget.iterations = o.iterations;
+  request.budget.time_limit = o.time_limit;
+  request.record_tree = o.tree;
+  const FleetPlan plan = planFleet(scenario, names.front(), request, o.seed);
+  PlanJsonOptions jo;
+  jo.timings = !o.no_timings;
+  jo.origin = scenario.origin;
+  json j = fleetPlanToJson(scenario, plan, jo);
+  j["seed"] = o.seed;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = o.scenario;
+  j["start"] = pointToJson(scenario.start.position);
+  j["goal"] = pointToJson(scenario.goal.position);
+  if (o.time_limit) j["time_limit"] = *o.time_limit;
+  if (o.json == "-") {
+    std::cout << j.dump(2) << '\n';
+  } else {
+    std::cout << fleetSummary(scenario, plan, o.seed);
+    if (!o.json.empty()) {
+      std::ofstream file(o.json);
+      if (!file) throw InputError("", "--json", "cannot open " + o.json + " for writing");
+      file << j.dump(2) << '\n';
+      if (!file) throw InputError("", "--json", "could not write " + o.json);
+    }
+  }
+  if (!o.svg.empty() || !o.png.empty()) throw InputError("", "--svg", "fleet pictures come in the next step");
+  if (!plan.feasible) {
+    std::cerr << "usvplan: " << names.front() << ": fleet not feasible: " << plan.message << '\n';
+    return 1;
+  }
+  return 0;
+}
+
 int runPlan(const PlanOptions& o) {
   // Everything the user typed is checked before any planning starts.
   const std::optional<Vec2> start = o.start.empty() ? std::nullopt : std::optional(parsePoint(o.start, "--start"));
@@ -159,6 +227,7 @@ int runPlan(const PlanOptions& o) {
   const std::vector<std::string> names = splitNames(o.planners);
 
   const Scenario scenario = loadScenario(o.scenario).withStartGoal(start, goal);
+  if (!scenario.fleet.empty()) return runFleetPlan(o, scenario, names);
   if (!o.export_file.empty()) checkRouteExport(o.export_file, scenario);
   std::vector<std::unique_ptr<GlobalPlanner>> planners;
   for (const std::string& n : names) planners.push_back(makeGlobalPlanner(n, scenario.params));

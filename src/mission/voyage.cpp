@@ -20,6 +20,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 mission::EndMode endMode(const MissionSpec& m) {
+  if (m.end_at_last_target) return mission::EndMode::FreeEnd;
   return m.return_to_start ? mission::EndMode::ReturnToStart : mission::EndMode::Goal;
 }
 
@@ -68,8 +69,16 @@ std::vector<VoyagePoint> missionPoints(const Scenario& s) {
   if (!s.mission) throw InputError(s.file.string(), "mission", "the scenario has no mission");
   std::vector<VoyagePoint> points{{"start", s.start.position, 0.0, 0.0}};
   for (const MissionTarget& t : s.mission->targets) points.push_back({t.name, t.position, t.tolerance, t.dwell});
-  if (!s.mission->return_to_start) points.push_back({"goal", s.goal.position, s.goal.tolerance, 0.0});
+  if (!s.mission->return_to_start && !s.mission->end_at_last_target)
+    points.push_back({"goal", s.goal.position, s.goal.tolerance, 0.0});
   return points;
+}
+
+std::vector<std::vector<double>> missionMatrix(const Scenario& s, double t0, double& cpu) {
+  const std::vector<VoyagePoint> points = missionPoints(s);
+  const MissionParams params = MissionParams::from(s.params);
+  const SailingTimeLattice lattice{params.mission_matrix_resolution, params.mission_matrix_directions};
+  return matrixAt(s, points, s.mission->targets.size() + 1, t0, lattice, cpu);
 }
 
 MissionOrder chooseMissionOrder(const Scenario& s, double t0) {
@@ -152,7 +161,7 @@ MissionPlan planMission(const Scenario& s, GlobalPlanner& planner, const PlanReq
   }
   std::vector<std::size_t> sequence{0};
   for (std::size_t t : mp.order.order) sequence.push_back(t + 1);
-  sequence.push_back(s.mission->return_to_start ? 0 : mp.points.size() - 1);
+  if (!s.mission->end_at_last_target) sequence.push_back(s.mission->return_to_start ? 0 : mp.points.size() - 1);
 
   Vec2 at = request.start;
   double clock = request.t0;
@@ -187,6 +196,8 @@ MissionPlan planMission(const Scenario& s, GlobalPlanner& planner, const PlanReq
   }
   v.path_length = pathLength(v.path);
   mp.total_time = v.feasible ? mp.legs.back().arrive - request.t0 : kInfinity;
+  // Ending at the last target, the voyage ends when its dwell does (as the order solver counts it).
+  if (v.feasible && s.mission->end_at_last_target) mp.total_time += mp.points[mp.legs.back().to].dwell;
   return mp;
 }
 

@@ -22,8 +22,14 @@ struct VoyagePoint {
 };
 
 /// The points in the order solver's numbering: 0 = the start, 1..k = the targets as listed,
-/// and k+1 = the goal unless the mission returns to the start.
+/// and k+1 = the goal unless the mission returns to the start or ends at its last target.
 std::vector<VoyagePoint> missionPoints(const Scenario& scenario);
+
+/// The matrix `order: optimise` is solved on: from the start and from every target (one
+/// lattice search each, shared out over the cores) the sailing time to every point of
+/// missionPoints(scenario), departing at t0; the goal's row is +inf off the diagonal. `cpu`
+/// gets the searches' CPU seconds added. The fleet builds one per vessel (mission/fleet.hpp).
+std::vector<std::vector<double>> missionMatrix(const Scenario& scenario, double t0, double& cpu);
 
 struct MissionOrder {
   std::vector<std::size_t> order;  ///< indices into scenario.mission->targets, in visiting order
