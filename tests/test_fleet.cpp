@@ -323,5 +323,176 @@ TEST(FleetPlan, EveryVesselSailsItsShareFromItsStartToItsEnd) {
   EXPECT_TRUE(j["allocation"]["proven_optimal"].get<bool>());
 }
 
+// ---------------------------------------------------------------------------------------------
+// The simulation
+
+// Two fleet vessels on reciprocal courses along y = 0, each bound for the other's start.
+const std::string kHeadOn = R"(format: 1
+name: fleet-headon
+bounds: [[-500, -500], [500, 500]]
+vessel: {speed: 10.0, max_yaw_rate: 0.8, max_accel: 2.0, max_yaw_accel: 1.6, radius: 3.0}
+fleet:
+  - {name: A, start: {position: [-400, 0], heading: 0.0}, goal: {position: [400, 0], tolerance: 10}}
+  - {name: B, start: {position: [400, 0], heading: 3.141592653589793}, goal: {position: [-400, 0], tolerance: 10}}
+)";
+
+/// The largest turn to starboard and to port (rad, heading change from the start heading;
+/// starboard is negative yaw: headings are counter-clockwise) before time `until`.
+std::pair<double, double> turnsBefore(const SimResult& r, double until) {
+  double starboard = 0.0, port = 0.0;
+  const double h0 = r.trajectory.front().heading;
+  for (const TrajectorySample& p : r.trajectory) {
+    if (p.t > until) break;
+    const double d = wrapAngle(p.heading - h0);
+    starboard = std::max(starboard, -d);
+    port = std::max(port, d);
+  }
+  return {starboard, port};
+}
+
+TEST(FleetSimulation, TwoVesselsMeetingHeadOnBothTurnToStarboardWithoutCollision) {
+  const Scenario s = fromString(kHeadOn);
+  const FleetSimResult r = simulateFleet(s, "astar", "proposed");
+  ASSERT_EQ(r.vessels.size(), 2u);
+  EXPECT_TRUE(r.reached_goal) << r.message;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_EQ(r.fleet_collisions, 0);
+  for (std::size_t v = 0; v < 2; ++v) {
+    const FleetVesselRun& run = r.vessels[v];
+    SCOPED_TRACE(run.name);
+    EXPECT_EQ(run.result.collisions, 0);
+    // Each sees the other as a ship, judged head-on and compliant, passed port to port.
+    ASSERT_EQ(run.result.encounters.size(), 1u);
+    const EncounterRecord& e = run.result.encounters.front();
+    EXPECT_EQ(e.ship, v == 0 ? "B" : "A");
+    EXPECT_EQ(e.type, "head-on");
+    EXPECT_TRUE(e.compliant) << e.reason;
+    EXPECT_EQ(e.side, "port");
+    EXPECT_GT(e.cpa, 2 * 3.0 + 10.0);
+    // Both altered to starboard before the closest approach, and not to port.
+    const auto [starboard, port] = turnsBefore(run.result, e.t_cpa);
+    EXPECT_GT(starboard, 0.2) << "no clear turn to starboard";
+    EXPECT_LT(port, 0.02) << "turned to port before the CPA";
+    // The yaw rate of the first clear turn is negative.
+    double first_r = 0.0;
+    for (const TrajectorySample& p : run.result.trajectory)
+      if (std::abs(p.r) > 0.05) {
+        first_r = p.r;
+        break;
+      }
+    EXPECT_LT(first_r, 0.0);
+  }
+}
+
+TEST(FleetSimulation, VesselsAreTrafficToEachOtherNotGhosts) {
+  // With the other vessel taken out of each one's traffic they would sail the line y = 0 into
+  // each other: the head-on run above avoids the collision only because each sees the other.
+  const Scenario s = fromString(kHeadOn);
+  const FleetSimResult r = simulateFleet(s, "astar", "none");  // the path follower ignores every ship
+  EXPECT_GE(r.fleet_collisions, 1);
+  EXPECT_EQ(r.collisions, r.fleet_collisions);
+  // One contact, counted once for the fleet though both runs log it.
+  EXPECT_EQ(r.vessels[0].fleet_collisions, r.vessels[1].fleet_collisions);
+  EXPECT_EQ(r.fleet_collisions, r.vessels[0].fleet_collisions);
+}
+
+TEST(FleetSimulation, SameSeedSameRunDifferentSeedsOwnStreams) {
+  const Scenario s = fromString(kFleet);
+  FleetSimOptions o;
+  o.seed = 7;
+  const FleetSimResult a = simulateFleet(s, "coc-rrtstar", "proposed", o);
+  const FleetSimResult b = simulateFleet(s, "coc-rrtstar", "proposed", o);
+  const SimJsonOptions no_timings{false};
+  EXPECT_EQ(fleetSimToJson(a, &s, no_timings).dump(), fleetSimToJson(b, &s, no_timings).dump());
+  EXPECT_TRUE(a.reached_goal) << a.message;
+  // Each vessel runs on its own stream: the seeds differ from each other and from the run's.
+  EXPECT_NE(a.vessels[0].result.seed, a.vessels[1].result.seed);
+  EXPECT_NE(a.vessels[0].result.seed, 7u);
+  o.seed = 8;
+  const FleetSimResult c = simulateFleet(s, "coc-rrtstar", "proposed", o);
+  EXPECT_NE(fleetSimToJson(a, &s, no_timings).dump(), fleetSimToJson(c, &s, no_timings).dump());
+}
+
+TEST(FleetSimulation, EveryTargetIsReachedByItsVesselAndTheTimesAddUp) {
+  const Scenario s = fromString(kFleet);
+  const FleetSimResult r = simulateFleet(s, "astar-time", "proposed");
+  ASSERT_TRUE(r.reached_goal) << r.message;
+  EXPECT_EQ(r.collisions, 0);
+  int targets = 0;
+  double makespan = 0.0;
+  for (std::size_t v = 0; v < r.vessels.size(); ++v) {
+    const FleetVesselRun& run = r.vessels[v];
+    SCOPED_TRACE(run.name);
+    // A vessel given no target sails straight to its goal (a single start-goal run).
+    ASSERT_EQ(run.result.mission.has_value(), !run.order.empty());
+    if (run.result.mission) {
+      EXPECT_EQ(run.result.mission->targets_reached, static_cast<int>(run.order.size()));
+      EXPECT_EQ(run.result.mission->order, run.order);
+      targets += run.result.mission->targets_reached;
+    }
+    // It started at its own start, and ended at its goal or at its last target.
+    EXPECT_NEAR(run.result.trajectory.front().x, s.fleet[v].start.position.x, 1e-9);
+    const TrajectorySample& last = run.result.trajectory.back();
+    Vec2 end = s.fleet[v].goal ? s.fleet[v].goal->position : Vec2{};
+    if (!s.fleet[v].goal)
+      for (const MissionTarget& t : s.mission->targets)
+        if (t.name == run.order.back()) end = t.position;
+    EXPECT_LE(distance({last.x, last.y}, end), 8.0 + 1.5);
+    makespan = std::max(makespan, run.total_time);
+  }
+  EXPECT_EQ(targets, 6);
+  EXPECT_DOUBLE_EQ(r.makespan, makespan);
+}
+
+TEST(FleetSimulation, AFleetOfOneSailsAsTheSingleVesselScenario) {
+  // The fleet machinery (own scenario, split step, ship-state hook) changes nothing by itself:
+  // a deterministic planner pair sails a fleet of one exactly as the scenario without fleet.
+  const std::string single = R"(format: 1
+name: single
+bounds: [[-300, -300], [300, 300]]
+start: {position: [-250, -250], heading: 0.7854}
+goal: {position: [250, 250], tolerance: 8}
+vessel: {speed: 5, radius: 2}
+obstacles:
+  inflation: 1.2
+  static:
+    - polygon: [[-30, -30], [30, -30], [30, 30], [-30, 30]]
+ships:
+  - {name: S, radius: 3, start: [200, -100], velocity: [-3, 1]}
+)";
+  const std::string fleet = replaced(replaced(single, "start: {position: [-250, -250], heading: 0.7854}\ngoal: {position: [250, 250], tolerance: 8}\n", ""),
+                                     "ships:", "fleet:\n  - {name: V, start: {position: [-250, -250], heading: 0.7854}, goal: {position: [250, 250], tolerance: 8}}\nships:");
+  const Scenario a = fromString(single), b = fromString(fleet);
+  const SimResult one = usvplan::simulate(a, "astar", "proposed");
+  const FleetSimResult many = simulateFleet(b, "astar", "proposed");
+  ASSERT_EQ(many.vessels.size(), 1u);
+  const SimResult& v = many.vessels.front().result;
+  ASSERT_EQ(one.trajectory.size(), v.trajectory.size());
+  for (std::size_t i = 0; i < one.trajectory.size(); ++i) {
+    EXPECT_EQ(one.trajectory[i].x, v.trajectory[i].x) << i;
+    EXPECT_EQ(one.trajectory[i].y, v.trajectory[i].y) << i;
+  }
+  EXPECT_EQ(one.encounters.size(), v.encounters.size());
+  EXPECT_DOUBLE_EQ(many.makespan, one.sailing_time);
+}
+
+TEST(FleetSimulation, WithoutAFleetTheOutputsKeepTheirKeys) {
+  // Without `fleet:` the scenario, the plan and the run are the single vessel's: no fleet key
+  // anywhere, the run's JSON keys as before (the behaviour snapshot compares the bytes).
+  const Scenario s = loadScenario(std::string(USVPLAN_SOURCE_DIR) + "/scenarios/scene2-ships.yaml");
+  EXPECT_TRUE(s.fleet.empty());
+  EXPECT_THROW((void)allocateFleet(s), InputError);
+  const SimResult r = usvplan::simulate(s, "astar", "none");
+  const nlohmann::json j = simResultToJson(r, &s, SimJsonOptions{false});
+  std::vector<std::string> keys;
+  for (const auto& [k, value] : j.items()) keys.push_back(k);
+  const std::vector<std::string> expected = {"closest_ship_distance", "collision_events", "collisions", "encounters",
+                                             "events", "failed_replans", "first_plan", "global", "global_path",
+                                             "global_paths", "local", "message", "path_length", "reached_goal",
+                                             "replan_times", "replans", "sailing_time", "scenario", "scenario_file",
+                                             "seed", "trajectory", "vessel_model"};
+  EXPECT_EQ(keys, expected);
+}
+
 }  // namespace
 }  // namespace usvplan

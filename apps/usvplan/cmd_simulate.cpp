@@ -21,9 +21,11 @@
 #include "options.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/data/scenario_loader.hpp"
+#include "usvplan/report/fleet_json.hpp"
 #include "usvplan/report/sim_json.hpp"
 #include "usvplan/report/sim_plot.hpp"
 #include "usvplan/report/route_from_run.hpp"
+#include "usvplan/sim/fleet.hpp"
 #include "usvplan/sim/simulator.hpp"
 
 namespace usvplan::cli {
@@ -77,12 +79,67 @@ std::string summary(const SimResult& r) {
   return s;
 }
 
+/// A fleet's run: the allocation, then per vessel its order, time, collisions and encounters.
+std::string fleetSummary(const Scenario& sc, const FleetSimResult& r) {
+  const auto num = [](double v) { return std::isfinite(v) ? fmt::format("{:.2f}", v) : std::string("-"); };
+  std::string s = fmt::format("{} / {} (seed {}), fleet of {}: {}\n", r.global_planner, r.local_planner, r.seed,
+                              r.vessels.size(), r.message);
+  const mission::FleetResult& a = r.allocation.result;
+  if (sc.mission && !a.vessels.empty())
+    s += fmt::format("  allocation by {}: {} {} s on the matrices, lower bound {} s, gap {:.2f}%{}\n", mission::methodName(a.method),
+                     a.objective == mission::FleetObjective::Total ? "total" : "makespan", num(a.objectiveValue()),
+                     num(a.lower_bound), 100.0 * a.gap(), a.proven_optimal ? ", proven optimal" : "");
+  s += fmt::format("  makespan {} s, total {} s; {} collision(s), {} between fleet vessels\n", num(r.makespan), num(r.total_time),
+                   r.collisions, r.fleet_collisions);
+  for (std::size_t i = 0; i < r.vessels.size(); ++i) {
+    const FleetVesselRun& v = r.vessels[i];
+    std::string order = "start";
+    for (const std::string& n : v.order) order += " -> " + n;
+    if (sc.fleet[i].goal) order += " -> goal";
+    else if (sc.mission && sc.mission->return_to_start) order += " -> start";
+    const SimResult& res = v.result;
+    s += fmt::format("  {}: {}; {} s ({} s sailing, {:.1f} m), {} collision(s), {} replan(s): {}\n", v.name,
+                     v.sails ? order : "stays at its start", num(v.total_time), num(res.sailing_time), res.path_length,
+                     res.collisions, res.replans, res.message);
+    for (const CollisionEvent& e : res.collision_events)
+      s += fmt::format("    collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
+    for (const EncounterRecord& e : res.encounters)
+      s += fmt::format("    {}: {}, CPA {:.1f} m at t = {:.1f} s ({} of {}), {}\n", e.ship, e.type, e.cpa, e.t_cpa, e.side,
+                       v.name, e.compliant ? "compliant" : "NOT compliant: " + e.reason);
+  }
+  return s;
+}
+
+int runFleet(const SimulateOptions& o, const Scenario& scenario) {
+  if (!o.csv.empty()) throw InputError("", "--csv", "writes one vessel's trajectory; a fleet's are in the JSON (fleet[i].trajectory)");
+  if (!o.export_file.empty()) throw InputError("", "--export", "exports one vessel's route; a fleet's is not exported yet");
+  FleetSimOptions req;
+  req.seed = o.seed;
+  if (o.iterations) {
+    if (*o.iterations == 0) throw InputError("", "--iterations", "must be at least 1");
+    req.global_budget.iterations = *o.iterations;
+  }
+  const bool progress = isatty(STDERR_FILENO) != 0;
+  if (progress)
+    req.progress = [](double t, double) { std::cerr << fmt::format("\r\33[2Ksimulating the fleet: t = {:.0f} s", t) << std::flush; };
+  const FleetSimResult result = simulateFleet(scenario, o.global, o.local, req);
+  if (progress) std::cerr << "\r\33[2K" << std::flush;
+  SimJsonOptions jo;
+  jo.timings = !o.no_timings;
+  if (!o.json.empty()) writeText(o.json, "--json", fleetSimToJson(result, &scenario, jo).dump(2) + "\n");
+  if (!o.svg.empty() || !o.png.empty() || !o.html.empty())
+    throw InputError("", "--svg", "fleet pictures come in the next step");
+  (o.json == "-" ? std::cerr : std::cout) << fleetSummary(scenario, result);
+  return result.reached_goal ? 0 : 1;
+}
+
 int run(const SimulateOptions& o) {
   if (o.json == "-" && o.csv == "-") throw InputError("", "--csv", "only one of --json and --csv can go to stdout (-)");
   const Scenario loaded = loadScenario(o.scenario);
   const std::optional<Vec2> start = o.start.empty() ? std::nullopt : std::optional(parsePoint(o.start, "--start"));
   const std::optional<Vec2> goal = o.goal.empty() ? std::nullopt : std::optional(parsePoint(o.goal, "--goal"));
   const Scenario scenario = (start || goal) ? loaded.withStartGoal(start, goal) : loaded;
+  if (!scenario.fleet.empty()) return runFleet(o, scenario);
   std::string export_warning;
   UtcSeconds export_t0 = 0;
   if (!o.export_file.empty()) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <stdexcept>
 
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/timer.hpp"
@@ -270,6 +271,19 @@ const std::vector<Vec2>& Simulation::route() const {
 
 void Simulation::step() {
   if (done()) return;
+  beginStep();
+  endStep();
+}
+
+void Simulation::setShipStates(std::size_t first, const std::vector<ShipState>& states) {
+  std::vector<ShipState>& target = in_step_ ? ships_next_ : ships_now_;
+  if (first + states.size() > target.size())
+    throw std::out_of_range(fmt::format("setShipStates: ships {}..{} of {}", first, first + states.size(), target.size()));
+  std::copy(states.begin(), states.end(), target.begin() + static_cast<std::ptrdiff_t>(first));
+}
+
+void Simulation::beginStep() {
+  if (done() || in_step_) return;
   const double t = static_cast<double>(k_) * dt_;
   time_ = t;
   if (options_.progress && static_cast<long>(t) != last_progress_) {
@@ -284,6 +298,13 @@ void Simulation::step() {
   else
     decide(t);
   advance(t);
+  in_step_ = true;
+}
+
+void Simulation::endStep() {
+  if (!in_step_) return;
+  in_step_ = false;
+  const double t = static_cast<double>(k_) * dt_;
   monitorCollisions(t);
   checkArrival(t);
   own_ = next_;
@@ -458,6 +479,7 @@ void Simulation::checkArrival(double t) {
       leg.arrival_time = at;
       leg.sailing_time = at - leg.departure_time;
       res_.mission->total_time = at;
+      if (sc_.mission->end_at_last_target) ++res_.mission->targets_reached;  // a fleet vessel's end is a target
     }
     return;
   }

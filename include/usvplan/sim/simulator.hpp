@@ -73,8 +73,24 @@ class Simulation {
 
   /// True once the goal is reached, the time limit is up, or the first plan failed.
   bool done() const;
-  /// One control cycle through the stages. Does nothing once done().
+  /// One control cycle through the stages. Does nothing once done(). Same as beginStep() then
+  /// endStep().
   void step();
+  /// The two halves of step(), for a caller stepping several simulations in lockstep that
+  /// must hand each one the others' states between them (a fleet, sim/fleet.hpp):
+  /// beginStep() runs replan, sense, decide and advance; endStep() monitors collisions, checks
+  /// arrival and moves the clock on. beginStep() does nothing once done(), endStep() nothing
+  /// without a step begun.
+  void beginStep();
+  void endStep();
+  /// Fleet hook: overwrites the true states of the scenario's ships [first, first + n) with
+  /// `states` (ships whose motion the caller computes: the other vessels of a fleet). Before
+  /// beginStep() they are the states at time(), what the sense stage reports; between
+  /// beginStep() and endStep(), the states at time() + dt, which the collision sweep, the
+  /// encounter metrics and the next cycle use. Throws std::out_of_range past the last ship.
+  void setShipStates(std::size_t first, const std::vector<ShipState>& states);
+  /// The own state at the end of the step begun (between beginStep() and endStep()).
+  const VesselState& nextOwn() const { return next_; }
   /// Steps until done(), then judges; the whole run's result.
   SimResult run();
   /// Judges the encounters and closes the figures (once; later calls return the same result).
@@ -129,6 +145,7 @@ class Simulation {
   double last_replan_{0};
   long last_progress_{-1};
   bool planned_{false}, finished_{false};
+  bool in_step_{false};  ///< between beginStep() and endStep()
 
   VesselState own_, next_;
   std::vector<ShipState> ships_now_, ships_next_;
