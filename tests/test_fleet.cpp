@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <cmath>
 #include <map>
 #include <string>
@@ -17,6 +19,7 @@
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/mission/fleet.hpp"
 #include "usvplan/report/fleet_json.hpp"
+#include "usvplan/report/fleet_plot.hpp"
 #include "usvplan/sim/fleet.hpp"
 
 namespace usvplan {
@@ -492,6 +495,67 @@ TEST(FleetSimulation, WithoutAFleetTheOutputsKeepTheirKeys) {
                                              "replan_times", "replans", "sailing_time", "scenario", "scenario_file",
                                              "seed", "trajectory", "vessel_model"};
   EXPECT_EQ(keys, expected);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pictures
+
+/// Pixels of the picture within 0.03 (per channel, RMS) of `c`.
+int pixelsNear(const Raster& img, const Rgba& c) {
+  int n = 0;
+  for (const Rgba& p : img.pixels)
+    n += std::sqrt(((p.r - c.r) * (p.r - c.r) + (p.g - c.g) * (p.g - c.g) + (p.b - c.b) * (p.b - c.b)) / 3.0) < 0.03;
+  return n;
+}
+
+TEST(FleetPictures, EveryVesselInItsOwnColourWithItsTargetsNumbered) {
+  const Scenario s = fromString(kFleet);
+  const FleetPlan p = planFleet(s, "astar-time", PlanRequest{}, 1);
+  const auto dir = test_support::perTestScratch("fleet");
+  const std::string png = (dir / "plan.png").string(), svg = (dir / "plan.svg").string();
+  drawFleetPlanPictures(s, p, svg, png);
+  const Raster img = readPng(png);
+  for (std::size_t v = 0; v < 3; ++v)
+    EXPECT_GT(pixelsNear(img, palette::fleetColour(v)), 300) << "vessel " << v << " " << cssHex(palette::fleetColour(v));
+  // No vessel is drawn in a colour that a fourth vessel would have.
+  EXPECT_LT(pixelsNear(img, palette::fleetColour(3)), 20);
+  // The targets' numbers are each vessel's visiting order: 1..n per vessel.
+  std::ifstream in(svg);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* id : {"paths", "markers", "targets", "legend"})
+    EXPECT_NE(text.find(std::string("<g id=\"") + id + "\">"), std::string::npos) << id;
+
+  const FleetSimResult r = simulateFleet(s, "astar-time", "proposed");
+  const std::string sim_png = (dir / "sim.png").string(), html = (dir / "replay.html").string();
+  drawFleetSimulationPictures(s, r, "", sim_png);
+  const Raster run = readPng(sim_png);
+  for (std::size_t v = 0; v < 3; ++v) EXPECT_GT(pixelsNear(run, palette::fleetColour(v)), 300) << "vessel " << v;
+  writeFleetReplayHtml(s, r, html);
+  std::ifstream page(html);
+  const std::string h((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  const std::string tag = "id=\"replay-data\">";
+  const auto b = h.find(tag), e = h.find("</script>", b);
+  ASSERT_NE(b, std::string::npos);
+  const nlohmann::json d = nlohmann::json::parse(h.substr(b + tag.size(), e - b - tag.size()));
+  ASSERT_EQ(d["fleet"].size(), 3u);
+  for (std::size_t v = 0; v < 3; ++v) {
+    EXPECT_EQ(d["fleet"][v]["name"], s.fleet[v].name);
+    EXPECT_EQ(d["fleet"][v]["colour"], cssHex(palette::fleetColour(v)));
+    EXPECT_EQ(d["fleet"][v]["t"].size(), r.vessels[v].result.trajectory.size());
+  }
+  // Each target carries its vessel's colour and its number in that vessel's order.
+  for (const auto& t : d["targets"]) {
+    bool found = false;
+    for (std::size_t v = 0; v < 3; ++v) {
+      const auto& order = r.vessels[v].order;
+      const auto it = std::find(order.begin(), order.end(), t["name"].get<std::string>());
+      if (it == order.end()) continue;
+      found = true;
+      EXPECT_EQ(t["colour"], cssHex(palette::fleetColour(v)));
+      EXPECT_EQ(t["number"], static_cast<int>(it - order.begin()) + 1);
+    }
+    EXPECT_TRUE(found) << t["name"];
+  }
 }
 
 }  // namespace

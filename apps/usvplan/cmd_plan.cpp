@@ -29,6 +29,7 @@
 #include "usvplan/global/planner.hpp"
 #include "usvplan/mission/fleet.hpp"
 #include "usvplan/report/fleet_json.hpp"
+#include "usvplan/report/fleet_plot.hpp"
 #include "usvplan/report/mission_json.hpp"
 #include "usvplan/report/plan_json.hpp"
 #include "usvplan/report/plot.hpp"
@@ -209,7 +210,7 @@ int runFleetPlan(const PlanOptions& o, const Scenario& scenario, const std::vect
       if (!file) throw InputError("", "--json", "could not write " + o.json);
     }
   }
-  if (!o.svg.empty() || !o.png.empty()) throw InputError("", "--svg", "fleet pictures come in the next step");
+  if (!o.svg.empty() || !o.png.empty()) drawFleetPlanPictures(scenario, plan, o.svg, o.png);
   if (!plan.feasible) {
     std::cerr << "usvplan: " << names.front() << ": fleet not feasible: " << plan.message << '\n';
     return 1;

@@ -22,6 +22,7 @@
 #include "usvplan/core/error.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/report/fleet_json.hpp"
+#include "usvplan/report/fleet_plot.hpp"
 #include "usvplan/report/sim_json.hpp"
 #include "usvplan/report/sim_plot.hpp"
 #include "usvplan/report/route_from_run.hpp"
@@ -127,8 +128,8 @@ int runFleet(const SimulateOptions& o, const Scenario& scenario) {
   SimJsonOptions jo;
   jo.timings = !o.no_timings;
   if (!o.json.empty()) writeText(o.json, "--json", fleetSimToJson(result, &scenario, jo).dump(2) + "\n");
-  if (!o.svg.empty() || !o.png.empty() || !o.html.empty())
-    throw InputError("", "--svg", "fleet pictures come in the next step");
+  if (!o.svg.empty() || !o.png.empty()) drawFleetSimulationPictures(scenario, result, o.svg, o.png);
+  if (!o.html.empty()) writeFleetReplayHtml(scenario, result, o.html);
   (o.json == "-" ? std::cerr : std::cout) << fleetSummary(scenario, result);
   return result.reached_goal ? 0 : 1;
 }

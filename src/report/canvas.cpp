@@ -67,6 +67,14 @@ std::string cssHex(const Rgba& c) {
   return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
 }
 
+Rgba palette::fleetColour(std::size_t i) {
+  // Blue, crimson, magenta, teal, brown, violet, black, olive: none is the ships' amber, the
+  // start's green or a viridis colour.
+  static constexpr std::array<std::uint32_t, 8> kFleet{0x1f3fbf, 0xc8102e, 0xd6119b, 0x00897b,
+                                                       0x8c564b, 0x6a3d9a, 0x111111, 0x7a7a00};
+  return rgbHex(kFleet[i % kFleet.size()]);
+}
+
 Rgba palette::pathColour(std::size_t i) {
   // Red, black, orange, magenta, blue, brown, cyan, grey: none of them is a viridis colour.
   static constexpr std::array<std::uint32_t, 8> kPaths{0xd62728, 0x111111, 0xff7f0e, 0xe3119b,
@@ -628,9 +636,18 @@ void drawStartGoal(Canvas& canvas, Vec2 start, double start_heading, Vec2 goal, 
   canvas.endLayer();
 }
 
-void drawMissionTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::string>& order) {
+void drawTargetMarker(Canvas& canvas, const MissionTarget& t, std::size_t number, const Rgba& ink) {
   const MapLayout& L = canvas.layout();
   const double fs = L.options().font_size;
+  canvas.circle(t.position, t.tolerance, ink.withAlpha(0.10), Stroke{ink, 1.2, {4, 3}});
+  const Vec2 c = L.toPixel(t.position);
+  canvas.circlePx(c, fs * 0.75, Rgba{1, 1, 1, 0.95}, Stroke{ink, 1.8});
+  canvas.text(c + Vec2{0, fs * 0.32}, std::to_string(number), TextStyle{fs * 0.8, ink, true, Align::Centre});
+  canvas.text(c + Vec2{fs * 0.95, -fs * 0.55}, t.dwell > 0 ? fmt::format("{} ({:g} s)", t.name, t.dwell) : t.name,
+              TextStyle{fs * 0.8, ink, false, Align::Left, true});
+}
+
+void drawMissionTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::string>& order) {
   const Rgba ink{0.10, 0.10, 0.45, 1.0};
   canvas.beginLayer("targets", true);
   for (std::size_t i = 0; i < mission.targets.size(); ++i) {
@@ -638,12 +655,22 @@ void drawMissionTargets(Canvas& canvas, const MissionSpec& mission, const std::v
     std::size_t number = i + 1;
     if (const auto it = std::find(order.begin(), order.end(), t.name); it != order.end())
       number = static_cast<std::size_t>(it - order.begin()) + 1;
-    canvas.circle(t.position, t.tolerance, ink.withAlpha(0.10), Stroke{ink, 1.2, {4, 3}});
-    const Vec2 c = L.toPixel(t.position);
-    canvas.circlePx(c, fs * 0.75, Rgba{1, 1, 1, 0.95}, Stroke{ink, 1.8});
-    canvas.text(c + Vec2{0, fs * 0.32}, std::to_string(number), TextStyle{fs * 0.8, ink, true, Align::Centre});
-    canvas.text(c + Vec2{fs * 0.95, -fs * 0.55}, t.dwell > 0 ? fmt::format("{} ({:g} s)", t.name, t.dwell) : t.name,
-                TextStyle{fs * 0.8, ink, false, Align::Left, true});
+    drawTargetMarker(canvas, t, number, ink);
+  }
+  canvas.endLayer();
+}
+
+void drawFleetTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::vector<std::string>>& orders) {
+  canvas.beginLayer("targets", true);
+  for (const MissionTarget& t : mission.targets) {
+    std::size_t number = 0, vessel = orders.size();
+    for (std::size_t v = 0; v < orders.size() && vessel == orders.size(); ++v)
+      if (const auto it = std::find(orders[v].begin(), orders[v].end(), t.name); it != orders[v].end()) {
+        vessel = v;
+        number = static_cast<std::size_t>(it - orders[v].begin()) + 1;
+      }
+    // A target no vessel was given (no allocation) is drawn unnumbered-grey as 0.
+    drawTargetMarker(canvas, t, number, vessel < orders.size() ? palette::fleetColour(vessel) : Rgba{0.45, 0.45, 0.45, 1.0});
   }
   canvas.endLayer();
 }

@@ -103,8 +103,8 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
   const B = D.bounds;
   function px(p) { return [view.ox + (p[0] - B.min[0]) * view.scale, view.oy + (B.max[1] - p[1]) * view.scale]; }
   function lerpAngle(a, b, f) { let d = b - a; while (d > Math.PI) d -= 2 * Math.PI; while (d < -Math.PI) d += 2 * Math.PI; return a + d * f; }
-  function ownAt(time) {
-    const o = D.own, n = o.t.length;
+  function ownAt(time, track) {
+    const o = track || D.own, n = o.t.length;
     if (n === 0) return null;
     if (time <= o.t[0]) return { x: o.x[0], y: o.y[0], h: o.heading[0], u: o.u[0], i: 0 };
     if (time >= o.t[n - 1]) return { x: o.x[n - 1], y: o.y[n - 1], h: o.heading[n - 1], u: o.u[n - 1], i: n - 1 };
@@ -198,28 +198,38 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
     D.inflated.forEach(p => { pathTo(p); ctx.closePath(); ctx.stroke(); });
     ctx.setLineDash([]);
     D.islands.forEach(p => { pathTo(p); ctx.closePath(); ctx.fillStyle = D.palette.island; ctx.fill(); ctx.strokeStyle = '#594729'; ctx.lineWidth = 1.2; ctx.stroke(); });
+    (D.fleet || []).forEach(v => {  // a fleet: each vessel's planned voyage in its colour
+      ctx.setLineDash([10, 6]); ctx.strokeStyle = v.colour; ctx.globalAlpha = 0.55; ctx.lineWidth = 2.2;
+      pathTo(v.path); ctx.stroke(); ctx.globalAlpha = 1;
+    });
+    ctx.setLineDash([]);
     D.global_paths.forEach((p, k) => {
       ctx.setLineDash([10, 6]); ctx.strokeStyle = k === 0 ? 'rgba(13,38,140,0.55)' : 'rgba(13,38,140,0.25)'; ctx.lineWidth = k === 0 ? 2.2 : 1.4;
       pathTo(p); ctx.stroke();
     });
     ctx.setLineDash([]);
-    // goal and start
-    const g = px(D.goal.position);
-    ctx.beginPath(); ctx.arc(g[0], g[1], Math.max(3, D.goal.tolerance * view.scale), 0, 2 * Math.PI);
-    ctx.fillStyle = 'rgba(217,26,26,0.12)'; ctx.fill(); ctx.setLineDash([5, 3]); ctx.strokeStyle = '#d91a1a'; ctx.lineWidth = 1.5; ctx.stroke(); ctx.setLineDash([]);
-    ctx.beginPath();
-    for (let k = 0; k < 10; k++) { const a = -Math.PI / 2 + k * Math.PI / 5, r = k % 2 === 0 ? 10 : 4; ctx.lineTo(g[0] + r * Math.cos(a), g[1] + r * Math.sin(a)); }
-    ctx.closePath(); ctx.fillStyle = '#d91a1a'; ctx.fill(); ctx.strokeStyle = '#fff'; ctx.lineWidth = 1; ctx.stroke();
+    // goal and start (a fleet: each vessel's, in its colour)
+    const goals = D.fleet ? D.fleet.filter(v => v.goal).map(v => [v.goal, v.colour]) : [[D.goal, '#d91a1a']];
+    goals.forEach(([goal, colour]) => {
+      const g = px(goal.position);
+      ctx.beginPath(); ctx.arc(g[0], g[1], Math.max(3, goal.tolerance * view.scale), 0, 2 * Math.PI);
+      ctx.globalAlpha = 0.12; ctx.fillStyle = colour; ctx.fill(); ctx.globalAlpha = 1;
+      ctx.setLineDash([5, 3]); ctx.strokeStyle = colour; ctx.lineWidth = 1.5; ctx.stroke(); ctx.setLineDash([]);
+      ctx.beginPath();
+      for (let k = 0; k < 10; k++) { const a = -Math.PI / 2 + k * Math.PI / 5, r = k % 2 === 0 ? 10 : 4; ctx.lineTo(g[0] + r * Math.cos(a), g[1] + r * Math.sin(a)); }
+      ctx.closePath(); ctx.fillStyle = colour; ctx.fill(); ctx.strokeStyle = '#fff'; ctx.lineWidth = 1; ctx.stroke();
+    });
     (D.targets || []).forEach(t => {  // a mission's targets, numbered in visiting order
-      const c = px(t.position);
+      const c = px(t.position), ink = t.colour || '#1a1a73';  // a fleet's: its vessel's colour
       ctx.beginPath(); ctx.arc(c[0], c[1], Math.max(3, t.tolerance * view.scale), 0, 2 * Math.PI);
-      ctx.fillStyle = 'rgba(26,26,115,0.10)'; ctx.fill(); ctx.setLineDash([4, 3]); ctx.strokeStyle = '#1a1a73'; ctx.lineWidth = 1.2; ctx.stroke(); ctx.setLineDash([]);
-      ctx.beginPath(); ctx.arc(c[0], c[1], 10, 0, 2 * Math.PI); ctx.fillStyle = '#fff'; ctx.fill(); ctx.strokeStyle = '#1a1a73'; ctx.lineWidth = 1.8; ctx.stroke();
-      ctx.fillStyle = '#1a1a73'; ctx.font = 'bold 12px system-ui, "DejaVu Sans", sans-serif'; ctx.textAlign = 'center';
+      ctx.globalAlpha = 0.10; ctx.fillStyle = ink; ctx.fill(); ctx.globalAlpha = 1; ctx.setLineDash([4, 3]); ctx.strokeStyle = ink; ctx.lineWidth = 1.2; ctx.stroke(); ctx.setLineDash([]);
+      ctx.beginPath(); ctx.arc(c[0], c[1], 10, 0, 2 * Math.PI); ctx.fillStyle = '#fff'; ctx.fill(); ctx.strokeStyle = ink; ctx.lineWidth = 1.8; ctx.stroke();
+      ctx.fillStyle = ink; ctx.font = 'bold 12px system-ui, "DejaVu Sans", sans-serif'; ctx.textAlign = 'center';
       ctx.fillText(String(t.number || '?'), c[0], c[1] + 4); ctx.textAlign = 'left';
       ctx.font = '12px system-ui, "DejaVu Sans", sans-serif'; ctx.fillText(t.name, c[0] + 13, c[1] - 8);
     });
-    hull(D.start.position[0], D.start.position[1], D.start.heading, 22, '#1a9933', '#fff');
+    if (D.fleet) D.fleet.forEach(v => hull(v.start.position[0], v.start.position[1], v.start.heading, 22, v.colour, '#fff'));
+    else hull(D.start.position[0], D.start.position[1], D.start.heading, 22, '#1a9933', '#fff');
     ctx.restore();
     ctx.strokeStyle = '#141414'; ctx.lineWidth = 1; ctx.strokeRect(tl[0], tl[1], br[0] - tl[0], br[1] - tl[1]);
     // scale bar
@@ -268,8 +278,24 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
       if (own) text += '  ' + fmt(Math.hypot(now.x - own.x, now.y - own.y), 0) + ' m';
       label(text, c[0] + 12, c[1] - 10, '#593800', true);
     });
+    // a fleet: every vessel's track so far and its hull, in its colour
+    (D.fleet || []).forEach(v => {
+      const now = ownAt(t, v);
+      if (!now) return;
+      const pts = [];
+      for (let k = 0; k <= now.i; k++) pts.push([v.x[k], v.y[k]]);
+      pts.push([now.x, now.y]);
+      ctx.lineCap = 'round'; ctx.lineJoin = 'round';
+      ctx.strokeStyle = 'rgba(255,255,255,0.9)'; ctx.lineWidth = 6; pathTo(pts); ctx.stroke();
+      ctx.strokeStyle = v.colour; ctx.lineWidth = 3.2; pathTo(pts); ctx.stroke();
+      ctx.lineCap = 'butt';
+      const c = px([now.x, now.y]), r = v.radius * view.scale;
+      if (r > 2) { ctx.beginPath(); ctx.arc(c[0], c[1], r, 0, 2 * Math.PI); ctx.strokeStyle = 'rgba(0,0,0,0.5)'; ctx.lineWidth = 1; ctx.stroke(); }
+      hull(now.x, now.y, now.h, Math.max(18, 2 * v.radius * view.scale * 1.6), v.colour, '#0d0d0d');
+      label(v.name, c[0] + 12, c[1] + 18, v.colour, true);
+    });
     // own track so far, coloured by speed over ground
-    if (own) {
+    if (own && !D.fleet) {
       const o = D.own, last = own.i;
       ctx.lineCap = 'round'; ctx.lineJoin = 'round';
       const pts = [];
@@ -297,7 +323,7 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
       const a = px(e.own), b = px(e.other);
       ctx.setLineDash([4, 3]); ctx.strokeStyle = near ? '#000' : 'rgba(0,0,0,0.55)'; ctx.lineWidth = near ? 2 : 1.3;
       ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.stroke(); ctx.setLineDash([]);
-      let text = e.ship + ' CPA ' + fmt(e.cpa, 1) + ' m';
+      let text = (e.vessel ? e.vessel + '\u2013' : '') + e.ship + ' CPA ' + fmt(e.cpa, 1) + ' m';
       if (near) text += t < e.t_cpa ? ' in ' + fmt(e.t_cpa - t, 1) + ' s' : ' (' + e.type + ')';
       label(text, (a[0] + b[0]) / 2 + 10, (a[1] + b[1]) / 2 - 8, '#141414', near);
     });
@@ -309,7 +335,8 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
     drawMap();
     const own = drawMoving();
     clock.textContent = 't = ' + fmt(t, 1) + ' s / ' + fmt(duration, 1) + ' s' + (D.current && D.current.times.length > 1 ? '  \u00b7 current of t = ' + fmt(D.current.times[snapshotIndex(t)], 0) + ' s' : '');
-    live.textContent = own ? 'own: u = ' + fmt(own.u, 2) + ' m/s, speed over ground = ' + fmt(D.own.sog[Math.min(own.i, D.own.sog.length - 1)], 2) + ' m/s, heading ' + fmt(((90 - own.h * 180 / Math.PI) % 360 + 360) % 360, 0) + '\u00b0 (compass)' : '';
+    if (D.fleet) live.textContent = D.fleet.map(v => { const o = ownAt(t, v); return o ? v.name + ': u = ' + fmt(o.u, 2) + ' m/s, heading ' + fmt(((90 - o.h * 180 / Math.PI) % 360 + 360) % 360, 0) + '\u00b0' : ''; }).join(' \u00b7 ');
+    else live.textContent = own ? 'own: u = ' + fmt(own.u, 2) + ' m/s, speed over ground = ' + fmt(D.own.sog[Math.min(own.i, D.own.sog.length - 1)], 2) + ' m/s, heading ' + fmt(((90 - own.h * 180 / Math.PI) % 360 + 360) % 360, 0) + '\u00b0 (compass)' : '';
     document.querySelectorAll('#encounters li').forEach(li => {
       const tc = parseFloat(li.dataset.t);
       li.classList.toggle('near', isFinite(tc) && Math.abs(t - tc) <= 10);
@@ -361,13 +388,13 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
     document.getElementById('title').textContent = D.name + ' \u2014 replay';
     document.getElementById('subtitle').textContent = 'global ' + M.global_planner + ', local ' + M.local_planner + ', seed ' + M.seed + (D.description ? ' \u00b7 ' + D.description : '');
     slider.max = String(duration);
-    const rows = [  // [name, value, flagged]
+    const rows = M.rows ? M.rows : [  // [name, value, flagged]; a fleet's page brings its own
       ['goal', M.reached_goal ? 'reached' : 'not reached', !M.reached_goal],
       ['sailing time', fmt(M.sailing_time, 1) + ' s'], ['distance sailed', fmt(M.path_length, 1) + ' m'],
       ['collisions', String(M.collisions), M.collisions > 0],
       ['replans', String(M.replans)],
       ['compute time', fmt(M.compute_time, 2) + ' s (global ' + fmt(M.global_compute_time, 2) + ', local ' + fmt(M.local_compute_time, 2) + ')']];
-    (M.closest_ship_distance || []).forEach(c => rows.push(['closest to ' + c[0], fmt(c[1], 1) + ' m']));
+    if (!M.rows) (M.closest_ship_distance || []).forEach(c => rows.push(['closest to ' + c[0], fmt(c[1], 1) + ' m']));
     if (M.message) rows.push(['note', M.message]);
     const table = document.getElementById('metrics');
     rows.forEach(r => {
@@ -380,14 +407,15 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
     D.encounters.forEach(e => {
       const li = document.createElement('li');
       li.dataset.t = e.t_cpa === null ? 'NaN' : String(e.t_cpa);
-      li.textContent = e.ship + ' \u00b7 ' + e.type + ' \u00b7 CPA ' + fmt(e.cpa, 1) + ' m @ ' + fmt(e.t_cpa, 1) + ' s' + (e.side ? ' \u00b7 passed ' + e.side : '');
+      li.textContent = (e.vessel ? e.vessel + ' / ' : '') + e.ship + ' \u00b7 ' + e.type + ' \u00b7 CPA ' + fmt(e.cpa, 1) + ' m @ ' + fmt(e.t_cpa, 1) + ' s' + (e.side ? ' \u00b7 passed ' + e.side : '');
       if (!e.compliant) { const b = document.createElement('span'); b.className = 'bad'; b.textContent = ' \u2716 ' + (e.reason || 'not compliant'); li.append(b); }
       li.addEventListener('click', () => { pause(); setTime(e.t_cpa); });
       list.append(li);
     });
     const key = document.getElementById('key');
     const item = (style, text) => { const li = document.createElement('li'), s = document.createElement('span'); s.className = 'sw'; s.style.cssText = style; li.append(s, document.createTextNode(text)); key.append(li); };
-    item('border-top: 6px solid ' + css(ramp(PLASMA, 0.6)), 'own track (colour: speed over ground)');
+    if (D.fleet) D.fleet.forEach(v => item('border-top: 5px solid ' + v.colour, v.name + ': track, hull, planned voyage (dashed), targets numbered in its order'));
+    else item('border-top: 6px solid ' + css(ramp(PLASMA, 0.6)), 'own track (colour: speed over ground)');
     item('border-top: 3px solid #eda100', 'threat ship (hull triangle, wake)');
     item('border-top: 2px dashed rgba(13,38,140,0.7)', 'global path (fainter: replans)');
     item('border-top: 2px dashed #000', 'closest point of approach');
@@ -405,7 +433,7 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
       for (let k = 0; k <= 4; k++) { const s = document.createElement('span'); s.textContent = fmt(max * k / 4, max < 4 ? 2 : 1); ticks.append(s); }
       div.append(ticks); bars.append(div);
     };
-    bar('own speed over ground (m/s)', PLASMA, D.sog_max, 1);
+    if (!D.fleet) bar('own speed over ground (m/s)', PLASMA, D.sog_max, 1);
     if (D.current) bar('current speed (m/s)', VIRIDIS, D.current.vmax, D.palette.current_alpha);
     else { const p = document.createElement('div'); p.textContent = 'calm water (no current)'; bars.append(p); }
   }

@@ -51,6 +51,8 @@ inline constexpr Rgba kTree{0.25, 0.25, 0.30, 0.18};
 inline constexpr Rgba kText{0.08, 0.08, 0.08, 1.0};
 /// Colour of the i-th planner's path (cycles): chosen to stand out from viridis.
 Rgba pathColour(std::size_t i);
+/// Colour of the i-th fleet vessel (cycles): its path, track, targets, start and goal.
+Rgba fleetColour(std::size_t i);
 }  // namespace palette
 
 /// Size and sampling of a picture. Defaults: a 1200 x 1200 px map frame (title, axes, map)
@@ -196,6 +198,11 @@ void drawStartGoal(Canvas& canvas, Vec2 start, double start_heading, Vec2 goal, 
 /// A mission's targets (layer "targets"): each one's tolerance circle, a disc with its number in
 /// visiting order (`order`: names; empty or incomplete: as listed) and its name.
 void drawMissionTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::string>& order);
+/// One target: its tolerance circle, a disc with `number` and its name (with its dwell), in `ink`.
+void drawTargetMarker(Canvas& canvas, const MissionTarget& target, std::size_t number, const Rgba& ink);
+/// A fleet's targets (layer "targets"): each in the colour of the vessel whose order
+/// (`orders[v]`: names) holds it (palette::fleetColour), numbered in that vessel's visiting order.
+void drawFleetTargets(Canvas& canvas, const MissionSpec& mission, const std::vector<std::vector<std::string>>& orders);
 /// The start (a hull triangle along the heading) and goal (a star) markers at a pixel position.
 void drawStartMarkerPx(Canvas& canvas, Vec2 centre, double heading);
 void drawGoalMarkerPx(Canvas& canvas, Vec2 centre);
