@@ -14,11 +14,14 @@
 #include "usvplan/core/error.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
+#include "usvplan/mission/fleet.hpp"
+#include "usvplan/report/fleet_json.hpp"
 #include "usvplan/report/mission_json.hpp"
 #include "usvplan/report/plan_json.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/report/sim_json.hpp"
 #include "usvplan/sim/parameter_catalog.hpp"
+#include "usvplan/sim/fleet.hpp"
 #include "usvplan/sim/simulator.hpp"
 #include "usvplan/version.hpp"
 
@@ -48,11 +51,63 @@ py::array_t<double> pointsToArray(const std::vector<Vec2>& pts) {
   return a;
 }
 
+py::array legsArray(const nlohmann::json& legs);
+
 struct PyPlanResult {
   PlanResult result;
   std::uint64_t seed{0};
   std::optional<MissionPlan> mission;  ///< with a mission: the order and every leg
+  std::optional<FleetPlan> fleet;      ///< with a fleet: the allocation and every vessel's voyage
+  std::shared_ptr<const Scenario> scenario;
 };
+
+/// A structured array from rows of JSON records: `text` fields as <U32, the others float64
+/// (null: +inf for times, NaN otherwise is not needed: every number here is a time or a length).
+py::array recordArray(const nlohmann::json& rows, const std::vector<const char*>& text, const std::vector<const char*>& numbers,
+                      const std::vector<const char*>& counts = {}) {
+  py::list names, formats;
+  for (const char* n : text) names.append(n), formats.append("<U32");
+  for (const char* n : numbers) names.append(n), formats.append("<f8");
+  for (const char* n : counts) names.append(n), formats.append("<i8");
+  py::dict spec;
+  spec["names"] = names;
+  spec["formats"] = formats;
+  py::list out;
+  for (const auto& r : rows) {
+    py::list row;
+    for (const char* n : text) row.append(r[n].get<std::string>());
+    for (const char* n : numbers) row.append(r[n].is_number() ? r[n].get<double>() : std::numeric_limits<double>::infinity());
+    for (const char* n : counts) row.append(r[n].get<long>());
+    out.append(py::tuple(row));
+  }
+  return py::module_::import("numpy").attr("array")(out, py::dtype::from_args(spec));
+}
+
+/// Each vessel's JSON record with its positions as (N, 2) arrays (path, and from a run the
+/// planned path and the trajectory as a structured array).
+py::list fleetVesselDicts(const nlohmann::json& fleet) {
+  py::list out;
+  for (const auto& v : fleet) {
+    py::dict d = jsonToPython(v).cast<py::dict>();
+    std::vector<Vec2> path;
+    for (const auto& p : v["path"]) path.push_back({p[0].is_number() ? p[0].get<double>() : NAN, p[1].is_number() ? p[1].get<double>() : NAN});
+    d["path"] = pointsToArray(path);
+    if (v.contains("trajectory")) {
+      py::list names, formats;
+      for (const char* n : {"t", "x", "y", "heading", "u", "r"}) names.append(n), formats.append("<f8");
+      py::dict spec;
+      spec["names"] = names;
+      spec["formats"] = formats;
+      py::list rows;
+      for (const auto& p : v["trajectory"]) rows.append(py::make_tuple(p[0].get<double>(), p[1].get<double>(), p[2].get<double>(),
+                                                                        p[3].get<double>(), p[4].get<double>(), p[5].get<double>()));
+      d["trajectory"] = py::module_::import("numpy").attr("array")(rows, py::dtype::from_args(spec));
+    }
+    if (v.contains("mission") && v["mission"].is_object()) d["legs"] = legsArray(v["mission"]["legs"]);
+    out.append(d);
+  }
+  return out;
+}
 
 /// A mission's legs as a structured array: from, to (names), sailing_time, path_length,
 /// departure_time, arrival_time.
@@ -74,7 +129,26 @@ py::array legsArray(const nlohmann::json& legs) {
 struct PySimResult {
   SimResult result;
   std::shared_ptr<const Scenario> scenario;
+  std::optional<FleetSimResult> fleet;  ///< with a fleet: every vessel's run
 };
+
+/// The fleet's figures as one SimResult (the single-run properties): every vessel at its end,
+/// the distinct collisions, distances and times summed.
+SimResult fleetAsOne(const FleetSimResult& f) {
+  SimResult r;
+  r.global_planner = f.global_planner;
+  r.local_planner = f.local_planner;
+  r.seed = f.seed;
+  r.reached_goal = f.reached_goal;
+  r.collisions = f.collisions;
+  r.compute_time = f.compute_time;
+  r.message = f.message;
+  for (const FleetVesselRun& v : f.vessels) {
+    r.path_length += v.result.path_length;
+    r.sailing_time += v.result.sailing_time;
+  }
+  return r;
+}
 
 Scenario withOverrides(const Scenario& s, const py::object& start, const py::object& goal) {
   std::optional<Vec2> st, gl;
@@ -240,6 +314,20 @@ Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].
       .def_property_readonly("goal", [](const Scenario& s) { return py::make_tuple(s.goal.position.x, s.goal.position.y); })
       .def_property_readonly("goal_tolerance", [](const Scenario& s) { return s.goal.tolerance; })
       .def_property_readonly("vessel_speed", [](const Scenario& s) { return s.vessel.speed; }, "still-water speed, m/s")
+      .def_property_readonly("fleet", [](const Scenario& s) {
+        py::list out;
+        for (const FleetVessel& f : s.fleet) {
+          py::dict d;
+          d["name"] = f.name;
+          d["start"] = py::make_tuple(f.start.position.x, f.start.position.y);
+          d["heading"] = f.start.heading;
+          d["speed"] = f.vessel.speed;
+          d["radius"] = f.vessel.radius;
+          d["goal"] = f.goal ? py::object(py::make_tuple(f.goal->position.x, f.goal->position.y)) : py::object(py::none());
+          out.append(d);
+        }
+        return out;
+      }, "the fleet (docs/fleet.md): a list of dicts name, start, heading, speed, radius, goal (None: ends at its last target); empty without one")
       .def_property_readonly("islands", [](const Scenario& s) {
         py::list out;
         for (const auto& p : s.islands.polygons()) out.append(pointsToArray(p));
@@ -308,6 +396,30 @@ Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].
         if (!r.mission) return py::none();
         return jsonToPython(missionPlanToJson(*r.mission));
       }, "with a mission: {order, legs, total_time, order_lower_bound, ...} (the JSON's mission); else None")
+      .def_property_readonly("fleet", [](const PyPlanResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        return fleetVesselDicts(fleetPlanToJson(*r.scenario, *r.fleet)["fleet"]);
+      }, "with a fleet: per vessel a dict (the JSON's fleet[i]): name, order, sailing_time, total_time, path_length, "
+         "path as an (N, 2) array, legs as a structured array; else None")
+      .def_property_readonly("vessels", [](const PyPlanResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        nlohmann::json rows = fleetPlanToJson(*r.scenario, *r.fleet)["fleet"];
+        for (auto& v : rows) v["targets"] = v["order"].size();
+        return recordArray(rows, {"name"}, {"sailing_time", "total_time", "path_length"}, {"targets"});
+      }, "with a fleet: a structured array, one record per vessel (name, sailing_time, total_time, path_length, targets)")
+      .def_property_readonly("makespan", [](const PyPlanResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        return py::float_(r.fleet->makespan);
+      }, "with a fleet: the latest vessel's total_time, s; else None")
+      .def_property_readonly("total_time", [](const PyPlanResult& r) -> py::object {
+        if (r.fleet) return py::float_(r.fleet->total_time);
+        if (r.mission) return py::float_(r.mission->total_time);
+        return py::none();
+      }, "with a fleet: the vessels' total_time summed; with a mission: its total_time (dwells included); else None")
+      .def_property_readonly("allocation", [](const PyPlanResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        return jsonToPython(fleetAllocationToJson(r.fleet->allocation));
+      }, "with a fleet: the allocation (method, objective, makespan, total, lower_bound, gap, proven_optimal, ...)")
       .def_property_readonly("legs", [](const PyPlanResult& r) -> py::object {
         if (!r.mission) return py::none();
         return legsArray(missionPlanToJson(*r.mission)["legs"]);
@@ -316,6 +428,7 @@ Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].
         nlohmann::json j = planResultToJson(r.result);
         j["seed"] = r.seed;
         if (r.mission) j["mission"] = missionPlanToJson(*r.mission);
+        if (r.fleet) j = fleetPlanToJson(*r.scenario, *r.fleet);
         return jsonToPython(j);
       }, "The same record as `usvplan plan --json`.")
       .def("__repr__", [](const PyPlanResult& r) {
@@ -337,7 +450,19 @@ Bad scenarios raise ValueError whose message names the key path (e.g. "ships[2].
         {
           py::gil_scoped_release release;
           Rng rng(seed);
-          if (s.mission) {
+          if (!s.fleet.empty()) {
+            out.scenario = std::make_shared<const Scenario>(s);
+            out.fleet = planFleet(*out.scenario, planner, request, seed);
+            out.result.planner = p->name();
+            out.result.feasible = out.fleet->feasible;
+            out.result.compute_time = out.fleet->compute_time;
+            out.result.message = out.fleet->message;
+            for (const FleetVesselPlan& v : out.fleet->vessels) {
+              out.result.path_length += v.voyage.path_length;
+              out.result.sailing_time += v.voyage.feasible ? v.voyage.sailing_time : kInfinity;
+              out.result.iterations += v.voyage.iterations;
+            }
+          } else if (s.mission) {
             out.mission = planMission(s, *p, request, rng);
             out.result = out.mission->voyage;
           } else {
@@ -392,16 +517,75 @@ Returns a PlanResult (.path is an (N, 2) array). Raises ValueError for bad input
         return legsArray(missionRunToJson(*r.result.mission)["legs"]);
       }, "with a mission: the legs as sailed, a structured array (from, to, sailing_time, path_length, departure_time, arrival_time)")
       .def_property_readonly("encounters", [](const PySimResult& r) {
+        if (r.fleet) {
+          // Every vessel's encounters, each with the vessel it is of.
+          nlohmann::json all = nlohmann::json::array();
+          const nlohmann::json whole = fleetSimToJson(*r.fleet, r.scenario.get());
+          for (const auto& v : whole["fleet"])
+            for (auto e : v["encounters"]) {
+              e["vessel"] = v["name"];
+              all.push_back(e);
+            }
+          return jsonToPython(all);
+        }
         return jsonToPython(simResultToJson(r.result, r.scenario.get())["encounters"]);
-      }, "a list of dicts: ship, type, cpa, t_cpa, side, compliant, reason")
-      .def("to_dict", [](const PySimResult& r) { return jsonToPython(simResultToJson(r.result, r.scenario.get())); },
-           "The same record as `usvplan simulate --json`.");
+      }, "a list of dicts: ship, type, cpa, t_cpa, side, compliant, reason (with a fleet also vessel, for every vessel)")
+      .def_property_readonly("fleet", [](const PySimResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        return fleetVesselDicts(fleetSimToJson(*r.fleet, r.scenario.get())["fleet"]);
+      }, "with a fleet: per vessel a dict (the JSON's fleet[i]): name, order, collisions, encounters, total_time, path and "
+         "trajectory as arrays, legs as a structured array; else None")
+      .def_property_readonly("vessels", [](const PySimResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        nlohmann::json rows = fleetSimToJson(*r.fleet, r.scenario.get())["fleet"];
+        for (auto& v : rows) {
+          long compliant = 0, encounters = 0;
+          for (const auto& e : v["encounters"])
+            if (e["type"] != "none") ++encounters, compliant += e["compliant"].get<bool>() ? 1 : 0;
+          v["encounters_judged"] = encounters;
+          v["compliant"] = compliant;
+          v["reached"] = v["reached_goal"].get<bool>() ? 1 : 0;
+        }
+        return recordArray(rows, {"name"}, {"sailing_time", "total_time", "path_length"},
+                           {"targets_reached", "collisions", "fleet_collisions", "encounters_judged", "compliant", "reached"});
+      }, "with a fleet: a structured array, one record per vessel (name, sailing_time, total_time, path_length, "
+         "targets_reached, collisions, fleet_collisions, encounters_judged, compliant, reached)")
+      .def_property_readonly("makespan", [](const PySimResult& r) -> py::object {
+        if (!r.fleet) return py::none();
+        return py::float_(r.fleet->makespan);
+      }, "with a fleet: the latest vessel's total_time, s; else None")
+      .def_property_readonly("total_time", [](const PySimResult& r) -> py::object {
+        if (r.fleet) return py::float_(r.fleet->total_time);
+        return py::none();
+      }, "with a fleet: the vessels' total_time summed, s; else None")
+      .def("to_dict", [](const PySimResult& r) {
+        if (r.fleet) return jsonToPython(fleetSimToJson(*r.fleet, r.scenario.get()));
+        return jsonToPython(simResultToJson(r.result, r.scenario.get()));
+      }, "The same record as `usvplan simulate --json`.");
 
   m.def(
       "simulate",
       [](const Scenario& scenario, const std::string& global_planner, const py::object& local, std::uint64_t seed,
          std::optional<std::uint64_t> iterations, const py::object& start, const py::object& goal) {
         auto s = std::make_shared<const Scenario>(withOverrides(scenario, start, goal));
+        if (!s->fleet.empty()) {
+          // A fleet: every vessel its own planners, built by name (a Python callable would have
+          // to serve several vessels at once, which it was not written for).
+          if (!py::isinstance<py::str>(local))
+            throw InputError("", "local", "a fleet's vessels each build their own local planner: give its name");
+          FleetSimOptions options;
+          options.seed = seed;
+          options.global_budget.iterations = iterations;
+          PySimResult out;
+          out.scenario = s;
+          const std::string local_name = local.cast<std::string>();
+          {
+            py::gil_scoped_release release;
+            out.fleet = simulateFleet(*s, global_planner, local_name, options);
+          }
+          out.result = fleetAsOne(*out.fleet);
+          return out;
+        }
         auto global = makeGlobalPlanner(global_planner, s->params);
         auto local_planner = localPlannerFor(local, *s);
         SimOptions options;
@@ -439,6 +623,8 @@ Returns a SimResult (.trajectory is a structured array with fields t, x, y, head
 local: as in usvplan.simulate (a name or a callable).)doc")
       .def(py::init([](const Scenario& scenario, const std::string& global_planner, const py::object& local,
                        std::uint64_t seed, std::optional<std::uint64_t> iterations) {
+             if (!scenario.fleet.empty())
+               throw InputError("", "fleet", "usvplan.Simulation steps one vessel; a fleet is sailed by usvplan.simulate");
              auto out = std::make_unique<PySimulation>();
              out->scenario = std::make_shared<const Scenario>(scenario);
              out->global = makeGlobalPlanner(global_planner, out->scenario->params);

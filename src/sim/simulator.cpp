@@ -141,6 +141,8 @@ Simulation::Simulation(const Scenario& sc, GlobalPlanner& global, LocalPlanner& 
       params_(SimParams::from(sc.params)),
       judge_params_(JudgeParams::from(sc.params)),
       rng_(options_.seed) {
+  if (!sc.fleet.empty())  // one Simulation sails one vessel: a fleet's are its vessels' (sim/fleet.hpp)
+    throw InputError(sc.file.string(), "fleet", "a fleet is sailed by simulateFleet (usvplan simulate does so), one Simulation per vessel");
   checkLimits();
   if (sc.sensing) {
     sensed_ = std::make_unique<SensedTraffic>(sc, TrackerParams::from(sc.params));

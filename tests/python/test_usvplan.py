@@ -266,3 +266,69 @@ def test_with_sensing_a_python_planner_sees_tracks_and_the_dict_reports_them(sce
     assert all(e["position_rmse"] > 0 for e in sensing["ships"])
     assert "sensing" not in usvplan.simulate(usvplan.load_scenario(str(scenes / "scene2-ships.yaml")),
                                              global_planner="astar", local="none", seed=1).to_dict()
+
+
+def fleet_dict():
+    """Two vessels sharing four targets in open water (docs/fleet.md); B is slower and has a goal."""
+    return {
+        "format": 1, "name": "py-fleet", "bounds": [[-300, -300], [300, 300]],
+        "vessel": {"speed": 5.0, "radius": 2.0},
+        "fleet": [
+            {"name": "A", "start": {"position": [-250, -250], "heading": 0.7854}},
+            {"name": "B", "start": {"position": [250, -250]}, "vessel": {"speed": 4.0},
+             "goal": {"position": [250, 250], "tolerance": 8.0}},
+        ],
+        "mission": {"objective": "makespan", "targets": [
+            {"name": "T1", "position": [-150, -100], "tolerance": 8.0},
+            {"name": "T2", "position": [120, -160], "tolerance": 8.0, "dwell": 5.0},
+            {"name": "T3", "position": [200, 60], "tolerance": 8.0},
+            {"name": "T4", "position": [-180, 150], "tolerance": 8.0},
+        ]},
+    }
+
+
+def test_a_fleet_plan_gives_every_vessel_as_arrays_as_the_cli_does(cli, tmp_path):
+    path = tmp_path / "fleet.yaml"
+    path.write_text(json.dumps(fleet_dict()))  # JSON is YAML
+    s = usvplan.load_scenario(str(path))
+    assert [v["name"] for v in s.fleet] == ["A", "B"] and s.fleet[0]["goal"] is None and s.fleet[1]["speed"] == 4.0
+    r = usvplan.plan(s, planner="astar-time", seed=1)
+    out = run_cli(cli, "plan", path, "--planner", "astar-time", "--seed", 1, "--json", "-", "--no-timings")
+    assert out.returncode == 0, out.stderr
+    j = json.loads(out.stdout)
+    assert [v["order"] for v in r.fleet] == [v["order"] for v in j["fleet"]]
+    assert sorted(sum((v["order"] for v in r.fleet), [])) == ["T1", "T2", "T3", "T4"]
+    assert r.makespan == j["makespan"] and r.total_time == j["total_time"]
+    v = r.vessels
+    assert v.dtype.names == ("name", "sailing_time", "total_time", "path_length", "targets")
+    assert list(v["name"]) == ["A", "B"] and v["targets"].sum() == 4
+    assert r.makespan == v["total_time"].max()
+    for k, vessel in enumerate(r.fleet):
+        assert vessel["path"].shape == (len(j["fleet"][k]["path"]), 2)
+        np.testing.assert_array_equal(vessel["path"], np.array(j["fleet"][k]["path"]))
+    assert r.allocation["proven_optimal"] and r.allocation["method"] == "subset DP"
+
+
+def test_a_fleet_run_gives_every_vessel_as_arrays_as_the_cli_does(cli, tmp_path):
+    path = tmp_path / "fleet.yaml"
+    path.write_text(json.dumps(fleet_dict()))
+    s = usvplan.load_scenario(str(path))
+    r = usvplan.simulate(s, global_planner="astar-time", local="proposed", seed=2)
+    out = run_cli(cli, "simulate", path, "--global", "astar-time", "--local", "proposed", "--seed", 2, "--json", "-",
+                  "--no-timings")
+    j = json.loads(out.stdout)
+    assert out.returncode == (0 if j["reached_goal"] else 1), out.stderr
+    assert r.reached_goal == j["reached_goal"] and r.collisions == j["collisions"]
+    assert r.makespan == j["makespan"]
+    v = r.vessels
+    assert list(v["name"]) == ["A", "B"]
+    assert list(v["collisions"]) == [f["collisions"] for f in j["fleet"]]
+    assert v["targets_reached"].sum() == 4
+    for k, vessel in enumerate(r.fleet):
+        traj = vessel["trajectory"]
+        assert traj.dtype.names == ("t", "x", "y", "heading", "u", "r")
+        np.testing.assert_array_equal(np.column_stack([traj[n] for n in traj.dtype.names]), np.array(j["fleet"][k]["trajectory"]))
+    # each vessel sees the other as a ship: its encounters name it
+    assert {(e["vessel"], e["ship"]) for e in r.encounters} >= {("A", "B"), ("B", "A")}
+    with pytest.raises(ValueError, match="fleet"):
+        usvplan.Simulation(s, global_planner="astar", local="none")
