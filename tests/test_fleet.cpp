@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
 #include "mission_support.hpp"
 #include "test_support.hpp"
 #include "usvplan/core/error.hpp"
@@ -555,6 +556,38 @@ TEST(FleetPictures, EveryVesselInItsOwnColourWithItsTargetsNumbered) {
       EXPECT_EQ(t["number"], static_cast<int>(it - order.begin()) + 1);
     }
     EXPECT_TRUE(found) << t["name"];
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command line
+
+TEST(FleetCli, PlanAndSimulateTheSceneOneFleetAndRefuseWhatDoesNotApply) {
+  using cli_test::kScenes;
+  using cli_test::quoted;
+  const auto dir = cli_test::scratchDir("fleet-cli");
+  const std::string scene = quoted(kScenes / "fleet-scene1.yaml");
+  const cli_test::CliRun plan = cli_test::runCli("plan " + scene + " --planner astar-time --json - --no-timings", dir);
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  const nlohmann::json j = nlohmann::json::parse(plan.out);
+  ASSERT_EQ(j["fleet"].size(), 3u);
+  std::vector<std::string> all;
+  for (const auto& v : j["fleet"])
+    for (const auto& t : v["order"]) all.push_back(t.get<std::string>());
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(all.size(), 12u);
+  EXPECT_EQ(std::unique(all.begin(), all.end()), all.end());
+  EXPECT_TRUE(j["allocation"]["proven_optimal"].get<bool>());
+  // The summary names each vessel's order, the makespan and the bound.
+  const cli_test::CliRun text = cli_test::runCli("plan " + scene + " --planner astar-time", dir);
+  ASSERT_EQ(text.code, 0) << text.err;
+  for (const char* words : {"fleet of 3, 12 target(s)", "makespan", "lower bound", "CPU", "  A ", "  B ", "  C "})
+    EXPECT_NE(text.out.find(words), std::string::npos) << words << "\n" << text.out;
+  // What has no meaning for a fleet is refused with exit 2 and the option's name.
+  for (const std::string& args : {"plan " + scene + " --start 0,0", "plan " + scene + " --planner astar,astar-time",
+                                  "simulate " + scene + " --csv -", "simulate " + scene + " --export x.gpx"}) {
+    const cli_test::CliRun r = cli_test::runCli(args, dir);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
   }
 }
 

@@ -251,6 +251,11 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
   else
     out << fmt::format("          zero everywhere on a {} m grid\n", c.grid_spacing);
   const StraightLine& l = sum.line;
+  if (!s.fleet.empty()) {  // each vessel has its own start and end: no one straight line to show
+    for (const std::string& n : s.notes) out << "note      " << n << '\n';
+    for (const std::string& w : sum.warnings) out << "warning   " << w << '\n';
+    return;
+  }
   out << fmt::format("straight  start -> goal {:.2f} m, still water {:.2f} s, in the current {}\n", l.length,
                      l.still_water_time, std::isfinite(l.sailing_time) ? fmt::format("{:.2f} s", l.sailing_time) : "infeasible");
   if (l.blocking_islands.empty()) {

@@ -95,7 +95,8 @@ void drawPlan(Canvas& canvas, const Scenario& s, const FleetPlan& plan) {
                      fmt::format("{}: {} s{}", vp.name, formatNumber(vp.total_time, 1), vp.voyage.feasible ? "" : " (infeasible)"),
                      orderText(names[v]));
   }
-  legend.text("start hull, goal star and targets in the vessel's colour; targets numbered in its order", true);
+  legend.text("start, goal and targets in the vessel's colour,", true);
+  legend.text("targets numbered in its order", true);
   legend.gap(8);
   legend.mapKey(current, s.goal.tolerance, opt.current_time);
   canvas.endLayer();
@@ -162,7 +163,7 @@ void drawRun(Canvas& canvas, const Scenario& s, const FleetSimResult& r) {
       if (!own || !other) continue;
       canvas.segment(*own, *other, Stroke{palette::kCpa, 1.5, {4, 3}});
       canvas.text(L.toPixel((*own + *other) * 0.5) + Vec2{10, -8},
-                  fmt::format("{}\u2013{} {} CPA {} m{}", run.name, e.ship, e.type, formatNumber(e.cpa, 1), e.compliant ? "" : " \u2716"),
+                  fmt::format("{}\u2013{} {} m{}", run.name, e.ship, formatNumber(e.cpa, 0), e.compliant ? "" : " \u2716"),
                   label);
     }
     for (const CollisionEvent& c : run.result.collision_events) {
@@ -218,7 +219,8 @@ void drawRun(Canvas& canvas, const Scenario& s, const FleetSimResult& r) {
                      orderText(run.order));
   }
   legend.lineEntry(Stroke{palette::fleetColour(0).withAlpha(0.45), 2.0, {10, 6}}, "first plan (dashed, vessel's colour)");
-  legend.text("start hull, goal star and targets in the vessel's colour; targets numbered in its order", true);
+  legend.text("start, goal and targets in the vessel's colour,", true);
+  legend.text("targets numbered in its order", true);
   legend.lineEntry(Stroke{palette::kShip, 2.5}, "threat ship track", "hull at the end of the run");
   legend.lineEntry(Stroke{palette::kCpa, 1.5, {4, 3}}, "closest point of approach (\u2716: not compliant)");
   if (encounters > 0) {
