@@ -27,7 +27,13 @@ inline std::string slurp(const std::filesystem::path& p) {
 /// The source tree's scenarios/ folder.
 inline const std::filesystem::path kScenes = std::filesystem::path(USVPLAN_SOURCE_DIR) / "scenarios";
 
-inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+inline std::string quoted(const std::filesystem::path& p) {
+  // Appended, not "'" + path + "'": GCC 12 misreports that as -Wrestrict (bug 105329).
+  std::string s = "'";
+  s += p.string();
+  s += "'";
+  return s;
+}
 
 /// An empty folder of this process for `tag`, made on first use.
 inline std::filesystem::path scratchDir(const std::string& tag) {

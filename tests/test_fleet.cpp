@@ -563,10 +563,8 @@ TEST(FleetPictures, EveryVesselInItsOwnColourWithItsTargetsNumbered) {
 // The command line
 
 TEST(FleetCli, PlanAndSimulateTheSceneOneFleetAndRefuseWhatDoesNotApply) {
-  using cli_test::kScenes;
-  using cli_test::quoted;
   const auto dir = cli_test::scratchDir("fleet-cli");
-  const std::string scene = quoted(kScenes / "fleet-scene1.yaml");
+  const std::string scene = cli_test::quoted(cli_test::kScenes / "fleet-scene1.yaml");
   const cli_test::CliRun plan = cli_test::runCli("plan " + scene + " --planner astar-time --json - --no-timings", dir);
   ASSERT_EQ(plan.code, 0) << plan.err;
   const nlohmann::json j = nlohmann::json::parse(plan.out);
