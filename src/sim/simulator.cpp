@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <stdexcept>
 
 #include "usvplan/core/error.hpp"
 #include "usvplan/core/timer.hpp"
@@ -140,6 +141,8 @@ Simulation::Simulation(const Scenario& sc, GlobalPlanner& global, LocalPlanner& 
       params_(SimParams::from(sc.params)),
       judge_params_(JudgeParams::from(sc.params)),
       rng_(options_.seed) {
+  if (!sc.fleet.empty())  // one Simulation sails one vessel: a fleet's are its vessels' (sim/fleet.hpp)
+    throw InputError(sc.file.string(), "fleet", "a fleet is sailed by simulateFleet (usvplan simulate does so), one Simulation per vessel");
   checkLimits();
   if (sc.sensing) {
     sensed_ = std::make_unique<SensedTraffic>(sc, TrackerParams::from(sc.params));
@@ -270,6 +273,19 @@ const std::vector<Vec2>& Simulation::route() const {
 
 void Simulation::step() {
   if (done()) return;
+  beginStep();
+  endStep();
+}
+
+void Simulation::setShipStates(std::size_t first, const std::vector<ShipState>& states) {
+  std::vector<ShipState>& target = in_step_ ? ships_next_ : ships_now_;
+  if (first + states.size() > target.size())
+    throw std::out_of_range(fmt::format("setShipStates: ships {}..{} of {}", first, first + states.size(), target.size()));
+  std::copy(states.begin(), states.end(), target.begin() + static_cast<std::ptrdiff_t>(first));
+}
+
+void Simulation::beginStep() {
+  if (done() || in_step_) return;
   const double t = static_cast<double>(k_) * dt_;
   time_ = t;
   if (options_.progress && static_cast<long>(t) != last_progress_) {
@@ -284,6 +300,13 @@ void Simulation::step() {
   else
     decide(t);
   advance(t);
+  in_step_ = true;
+}
+
+void Simulation::endStep() {
+  if (!in_step_) return;
+  in_step_ = false;
+  const double t = static_cast<double>(k_) * dt_;
   monitorCollisions(t);
   checkArrival(t);
   own_ = next_;
@@ -458,6 +481,7 @@ void Simulation::checkArrival(double t) {
       leg.arrival_time = at;
       leg.sailing_time = at - leg.departure_time;
       res_.mission->total_time = at;
+      if (sc_.mission->end_at_last_target) ++res_.mission->targets_reached;  // a fleet vessel's end is a target
     }
     return;
   }
