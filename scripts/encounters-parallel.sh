@@ -12,6 +12,8 @@
 # Example: scripts/encounters-parallel.sh -n 8 out/enc --set random --count 1000 --local proposed
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=lib/shards.bash
+source "$root/scripts/lib/shards.bash"
 shards=4 jobs="" cli="$root/build/usvplan"
 usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while getopts "n:j:c:h" flag; do
@@ -26,12 +28,10 @@ shift $((OPTIND - 1))
 [ $# -ge 1 ] || usage
 out=$1
 shift
-[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "encounters-parallel: -n needs a positive whole number, got '$shards'" >&2; exit 2; }
-[ -x "$cli" ] || { echo "encounters-parallel: $cli is not an executable (pass -c CLI)" >&2; exit 2; }
+check_shard_run encounters-parallel "$shards" "$cli"
 command -v parallel > /dev/null || { echo "encounters-parallel: GNU parallel not found (scripts/install-deps.sh)" >&2; exit 2; }
 
-mkdir -p "$out/shards"
-rm -f "$out"/shards/encounters.shard-*-of-*.*  # a shard of an earlier run would be merged too
+fresh_shard_folder "$out"
 # shellcheck disable=SC2086
 seq 0 $((shards - 1)) | parallel --will-cite --halt now,fail=1 -j "${jobs:-100%}" --joblog "$out/shards/joblog" \
   ${ENCOUNTERS_PARALLEL_OPTS:-} -q \

@@ -11,6 +11,8 @@
 # Example: scripts/encounters-slurm.sh -n 50 /shared/enc --set random --count 1000 --model both
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=lib/shards.bash
+source "$root/scripts/lib/shards.bash"
 shards=16 cli="$root/build/usvplan" partition="" limit="01:00:00"
 usage() { sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while getopts "n:c:p:t:h" flag; do
@@ -26,13 +28,12 @@ shift $((OPTIND - 1))
 [ $# -ge 1 ] || usage
 out=$1
 shift
-[[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "encounters-slurm: -n needs a positive whole number, got '$shards'" >&2; exit 2; }
-[ -x "$cli" ] || { echo "encounters-slurm: $cli is not an executable (pass -c CLI)" >&2; exit 2; }
+check_shard_run encounters-slurm "$shards" "$cli"
 command -v sbatch > /dev/null || { echo "encounters-slurm: sbatch not found (is this a Slurm login node?)" >&2; exit 2; }
 cli="$(cd "$(dirname "$cli")" && pwd)/$(basename "$cli")"
-mkdir -p "$out/shards" "$out/slurm"
+mkdir -p "$out/slurm"
 out="$(cd "$out" && pwd)"
-rm -f "$out"/shards/encounters.shard-*-of-*.*  # a shard of an earlier run would be merged too
+fresh_shard_folder "$out"
 
 bench_args=$(printf '%q ' "$@")
 common=(--parsable --time="$limit" --output="$out/slurm/%x-%A_%a.log")

@@ -15,6 +15,7 @@
 
 #include "cli_support.hpp"
 #include "mission_support.hpp"
+#include "scenario_text.hpp"
 #include "test_support.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/data/scenario_loader.hpp"
@@ -26,18 +27,11 @@
 namespace usvplan {
 namespace {
 
-Scenario fromString(const std::string& yaml) { return loadScenarioFromString(yaml, ".", "fleet.yaml"); }
+Scenario fromString(const std::string& yaml) { return test_support::scenarioFromText(yaml, "fleet.yaml"); }
 
-InputError refusal(const std::string& yaml) {
-  return test_support::thrownInputError([&] { (void)fromString(yaml); }, yaml);
-}
+InputError refusal(const std::string& yaml) { return test_support::scenarioRefusal(yaml, "fleet.yaml"); }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using test_support::replaced;
 
 // Three vessels, six targets, one island, still water: small enough to plan in milliseconds.
 const std::string kFleet = R"(format: 1

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "scenario_text.hpp"
 #include "test_support.hpp"
 #include "usvplan/global/sampling_params.hpp"
 #include "usvplan/core/error.hpp"
@@ -33,19 +34,11 @@ ships:
   - {name: A, radius: 2, start: [0, 50], velocity: [1, 0]}
 )";
 
-Scenario fromString(const std::string& yaml) { return loadScenarioFromString(yaml, ".", "inline.yaml"); }
+Scenario fromString(const std::string& yaml) { return test_support::scenarioFromText(yaml, "inline.yaml"); }
 
-/// The InputError a text raises (fails the test when it loads).
-InputError refusal(const std::string& yaml) {
-  return test_support::thrownInputError([&] { (void)fromString(yaml); }, yaml);
-}
+InputError refusal(const std::string& yaml) { return test_support::scenarioRefusal(yaml, "inline.yaml"); }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using test_support::replaced;
 
 TEST(ScenarioLoader, LoadsScene1WithItsIslandsEddiesAndParameters) {
   const Scenario s = loadScenario(kScenes + "scene1-currents.yaml");

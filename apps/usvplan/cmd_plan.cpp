@@ -180,6 +180,16 @@ std::string fleetSummary(const Scenario& s, const FleetPlan& f, std::uint64_t se
 }
 
 /// `plan` on a scenario with `fleet:`: one planner, the allocation, every vessel's voyage.
+/// The fields every plan record carries about its run: seed, scenario, endpoints, time limit.
+void addRunFields(json& j, const PlanOptions& o, const Scenario& scenario) {
+  j["seed"] = o.seed;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = o.scenario;
+  j["start"] = pointToJson(scenario.start.position);
+  j["goal"] = pointToJson(scenario.goal.position);
+  if (o.time_limit) j["time_limit"] = *o.time_limit;
+}
+
 int runFleetPlan(const PlanOptions& o, const Scenario& scenario, const std::vector<std::string>& names) {
   if (names.size() != 1) throw InputError("", "--planner", "a fleet is planned with one planner at a time");
   if (o.gap) throw InputError("", "--gap", "is not measured for a fleet");
@@ -193,12 +203,7 @@ int runFleetPlan(const PlanOptions& o, const Scenario& scenario, const std::vect
   jo.timings = !o.no_timings;
   jo.origin = scenario.origin;
   json j = fleetPlanToJson(scenario, plan, jo);
-  j["seed"] = o.seed;
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = o.scenario;
-  j["start"] = pointToJson(scenario.start.position);
-  j["goal"] = pointToJson(scenario.goal.position);
-  if (o.time_limit) j["time_limit"] = *o.time_limit;
+  addRunFields(j, o, scenario);
   if (o.json == "-") {
     std::cout << j.dump(2) << '\n';
   } else {
@@ -270,12 +275,7 @@ int runPlan(const PlanOptions& o) {
     jo.origin = scenario.origin;
     json j = planResultToJson(results[i], jo);
     if (missions[i]) j["mission"] = missionPlanToJson(*missions[i], jo.timings);
-    j["seed"] = o.seed;
-    j["scenario"] = scenario.name;
-    j["scenario_file"] = o.scenario;
-    j["start"] = pointToJson(scenario.start.position);
-    j["goal"] = pointToJson(scenario.goal.position);
-    if (o.time_limit) j["time_limit"] = *o.time_limit;
+    addRunFields(j, o, scenario);
     if (o.gap) j["optimality_gap"] = gaps[i] ? json(*gaps[i]) : json(nullptr);
     records.push_back(std::move(j));
   }

@@ -111,10 +111,10 @@ std::string fleetSummary(const Scenario& sc, const FleetSimResult& r) {
   return s;
 }
 
-int runFleet(const SimulateOptions& o, const Scenario& scenario) {
-  if (!o.csv.empty()) throw InputError("", "--csv", "writes one vessel's trajectory; a fleet's are in the JSON (fleet[i].trajectory)");
-  if (!o.export_file.empty()) throw InputError("", "--export", "exports one vessel's route; a fleet's is not exported yet");
-  FleetSimOptions req;
+/// The seed, the iteration budget and a progress line on a terminal, for one vessel's run
+/// (SimOptions) or a fleet's (FleetSimOptions). Returns whether progress is shown.
+template <class RunOptions>
+bool applyRunOptions(const SimulateOptions& o, RunOptions& req, const char* what) {
   req.seed = o.seed;
   if (o.iterations) {
     if (*o.iterations == 0) throw InputError("", "--iterations", "must be at least 1");
@@ -122,7 +122,18 @@ int runFleet(const SimulateOptions& o, const Scenario& scenario) {
   }
   const bool progress = isatty(STDERR_FILENO) != 0;
   if (progress)
-    req.progress = [](double t, double) { std::cerr << fmt::format("\r\33[2Ksimulating the fleet: t = {:.0f} s", t) << std::flush; };
+    req.progress = [what](double t, double limit) {
+      std::cerr << fmt::format("\r\33[2K{}: t = {:.0f}", what, t)
+                << (limit > 0.0 ? fmt::format(" / {:.0f} s", limit) : std::string(" s")) << std::flush;
+    };
+  return progress;
+}
+
+int runFleet(const SimulateOptions& o, const Scenario& scenario) {
+  if (!o.csv.empty()) throw InputError("", "--csv", "writes one vessel's trajectory; a fleet's are in the JSON (fleet[i].trajectory)");
+  if (!o.export_file.empty()) throw InputError("", "--export", "exports one vessel's route; a fleet's is not exported yet");
+  FleetSimOptions req;
+  const bool progress = applyRunOptions(o, req, "simulating the fleet");
   const FleetSimResult result = simulateFleet(scenario, o.global, o.local, req);
   if (progress) std::cerr << "\r\33[2K" << std::flush;
   SimJsonOptions jo;
@@ -152,16 +163,7 @@ int run(const SimulateOptions& o) {
   auto global = makeGlobalPlanner(o.global, scenario.params);
   auto local = makeLocalPlanner(o.local, scenario);
   SimOptions req;
-  req.seed = o.seed;
-  if (o.iterations) {
-    if (*o.iterations == 0) throw InputError("", "--iterations", "must be at least 1");
-    req.global_budget.iterations = *o.iterations;
-  }
-  const bool progress = isatty(STDERR_FILENO) != 0;
-  if (progress)
-    req.progress = [](double t, double limit) {
-      std::cerr << fmt::format("\r\33[2Ksimulating: t = {:.0f} / {:.0f} s", t, limit) << std::flush;
-    };
+  const bool progress = applyRunOptions(o, req, "simulating");
 
   const SimResult result = simulate(scenario, *global, *local, req);
   if (progress) std::cerr << "\r\33[2K" << std::flush;

@@ -111,8 +111,9 @@ json shipsJson(const Scenario& s, double duration) {
   return ships;
 }
 
-json replayData(const Scenario& s, const SimResult& r) {
-  const double duration = runDuration(r);
+/// The page's map for a run of `duration` s: name, bounds, islands and their inflated outlines,
+/// the scenario's start and goal (the same for one vessel's run and a fleet's).
+json mapData(const Scenario& s, double duration) {
   json d;
   d["format"] = 1;
   d["name"] = s.name.empty() ? std::string{"scenario"} : s.name;
@@ -125,6 +126,12 @@ json replayData(const Scenario& s, const SimResult& r) {
   for (const auto& p : s.inflated_islands.polygons()) d["inflated"].push_back(polyline(p));
   d["start"] = {{"position", point(s.start.position)}, {"heading", num(s.start.heading, 4)}};
   d["goal"] = {{"position", point(s.goal.position)}, {"tolerance", num(s.goal.tolerance, 2)}};
+  return d;
+}
+
+json replayData(const Scenario& s, const SimResult& r) {
+  const double duration = runDuration(r);
+  json d = mapData(s, duration);
   // A mission's targets, numbered in visiting order (as the pictures number them).
   d["targets"] = json::array();
   if (s.mission)
@@ -178,18 +185,7 @@ json replayData(const Scenario& s, const SimResult& r) {
 json fleetReplayData(const Scenario& s, const FleetSimResult& r) {
   double duration = 0.0;
   for (const FleetVesselRun& v : r.vessels) duration = std::max(duration, runDuration(v.result));
-  json d;
-  d["format"] = 1;
-  d["name"] = s.name.empty() ? std::string{"scenario"} : s.name;
-  d["description"] = s.description;
-  d["duration"] = num(duration, 3);
-  d["bounds"] = {{"min", point(s.bounds.min)}, {"max", point(s.bounds.max)}};
-  d["islands"] = json::array();
-  for (const auto& p : s.islands.polygons()) d["islands"].push_back(polyline(p));
-  d["inflated"] = json::array();
-  for (const auto& p : s.inflated_islands.polygons()) d["inflated"].push_back(polyline(p));
-  d["start"] = {{"position", point(s.start.position)}, {"heading", num(s.start.heading, 4)}};
-  d["goal"] = {{"position", point(s.goal.position)}, {"tolerance", num(s.goal.tolerance, 2)}};
+  json d = mapData(s, duration);
   d["targets"] = json::array();
   if (s.mission)
     for (const MissionTarget& t : s.mission->targets) {
