@@ -87,10 +87,11 @@ bool encounterOver(const EncounterGeometry& g, const ColregsThresholds& th) {
 const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t, Vec2 own_position,
                                                  double own_heading, double own_speed, Vec2 own_velocity,
                                                  Vec2 other_position, Vec2 other_velocity, double radii_sum,
-                                                 double release_after) {
+                                                 const LatchMargins& margins) {
   LatchedEncounter& e = latched_[ship];
   const EncounterAssessment a =
       classifyEncounter(own_position, own_heading, own_velocity, other_position, other_velocity, th_);
+  const double release_after = margins.release_after;
   const bool over = encounterOver(a.geometry, th_) && (a.geometry.cpa.tcpa < -release_after || release_after <= 0.0 ||
                                                        a.geometry.range > th_.range);
   if (e.type != EncounterType::None && over) e = LatchedEncounter{};  // released
@@ -101,7 +102,12 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
     e.held_speed = own_speed;
     e.acting = false;
   }
-  if (standOnType(e.type) && !e.acting && rule17bApplies(a.geometry.cpa, a.geometry.range, radii_sum, th_)) e.acting = true;
+  if (standOnType(e.type) && !e.acting) {
+    ColregsThresholds sure = th_;  // Rule 17(b) crossed beyond the track's doubt
+    sure.standon_act_tcpa -= margins.act_tcpa;
+    sure.standon_act_range -= margins.act_range;
+    if (rule17bApplies(a.geometry.cpa, a.geometry.range, radii_sum, sure)) e.acting = true;
+  }
   e.last = a.geometry;
   return e;
 }

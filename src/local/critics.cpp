@@ -273,11 +273,15 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
     // A track's TCPA near the CPA is uncertain by about its position sigma over the closing speed:
-    // hold the duty that many sigmas past the CPA (0 s on the truth).
+    // hold the duty that many sigmas past the CPA, and act under Rule 17(b) only that many sigmas
+    // inside its thresholds (all 0 on the truth).
     const double closing = std::max((s.velocity - own_v).norm(), 0.1);
-    const double release_after = params_.colregs_release_sigmas * s.position_sigma / closing;
+    const double tcpa_sigma = s.position_sigma / closing;
+    const LatchMargins margins{.release_after = params_.colregs_release_sigmas * tcpa_sigma,
+                                          .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
+                                          .act_range = params_.colregs_act_sigmas * s.position_sigma};
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
-                                              s.position, s.velocity, spec.radius + s.radius, release_after);
+                                              s.position, s.velocity, spec.radius + s.radius, margins);
     Duty duty{i, &e, th.dcpa_safe};
     if (e.type == EncounterType::HeadOn || e.type == EncounterType::CrossingGiveWay) {
       LatchedEncounter& held = *latch_.find(s.name);

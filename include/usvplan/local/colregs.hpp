@@ -115,6 +115,16 @@ struct LatchedEncounter {
   EncounterGeometry last;  ///< the latest geometry
 };
 
+/// What a track's uncertainty asks of the latch (all 0 on the truth). A tracked ship's TCPA and
+/// range are noisy: near the CPA the noise would end a duty early and let the vessel turn back
+/// before it has passed; near Rule 17(b)'s thresholds it would have a stand-on vessel act
+/// before they are really crossed.
+struct LatchMargins {
+  double release_after{0};  ///< s: the encounter is over only once TCPA < -release_after
+  double act_tcpa{0};       ///< s: Rule 17(b)'s TCPA threshold is lowered by this
+  double act_range{0};      ///< m: and its range threshold
+};
+
 /// Latches each ship's type at its first classification with a risk of collision and releases
 /// it only when the encounter is over, so a wobbling geometry does not flip the rule applied.
 class EncounterLatch {
@@ -122,12 +132,9 @@ class EncounterLatch {
   explicit EncounterLatch(ColregsThresholds th) : th_(th) {}
 
   /// Updates one ship and returns its latched state (type None when not latched).
-  /// `release_after`: s, the encounter is over only once TCPA < -release_after (0: at the CPA, as
-  /// on the truth; a track's uncertainty makes its TCPA noisy near the CPA, which would end the
-  /// duty early and let the vessel turn back before it has passed).
   const LatchedEncounter& update(const std::string& ship, double t, Vec2 own_position, double own_heading,
                                  double own_speed, Vec2 own_velocity, Vec2 other_position, Vec2 other_velocity,
-                                 double radii_sum, double release_after = 0.0);
+                                 double radii_sum, const LatchMargins& margins = {});
   const LatchedEncounter* find(const std::string& ship) const;
   /// Mutable access for the planner (suspending and resuming course-keeping); null if unknown.
   LatchedEncounter* find(const std::string& ship);
