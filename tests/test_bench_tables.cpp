@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "small_scene.hpp"
 #include "usvplan/bench/tables.hpp"
 #include "usvplan/core/error.hpp"
 #include "usvplan/sim/parameter_catalog.hpp"
@@ -27,43 +28,24 @@ namespace {
 namespace fs = std::filesystem;
 
 // A 300 m scene 1 with coarse grids, so the reference and A* take milliseconds.
-const char* kTinyScene1 = R"(
-format: 1
-name: tiny-scene1
-bounds: [[-150, -150], [150, 150]]
-start: {position: [-120, -100], heading: 0.7}
-goal: {position: [120, 110], tolerance: 5}
-vessel: {speed: 10, max_yaw_rate: 0.8, max_accel: 2, max_yaw_accel: 1.6, radius: 3}
-current:
-  eddies:
-    - {center: [40, -40], a: [150, 150], core_radius: 40}
-obstacles:
-  inflation: 1.3
-  static:
-    - polygon: [[-30, -10], [10, -30], [30, 10], [-10, 30]]
-planner: {grid_resolution: 10, reference_resolution: 10, rrt_iterations: 200}
-)";
+const std::string kTinyScene1 = test_support::smallSceneYaml(
+    {.name = "tiny-scene1",
+     .start = "{position: [-120, -100], heading: 0.7}",
+     .goal = "{position: [120, 110], tolerance: 5}",
+     .eddy = "{center: [40, -40], a: [150, 150], core_radius: 40}",
+     .island = "[[-30, -10], [10, -30], [30, 10], [-10, 30]]",
+     .extra = "planner: {grid_resolution: 10, reference_resolution: 10, rrt_iterations: 200}\n"});
 
 // A 300 m scene 3: a time-varying eddy, one island, one crossing ship.
-const char* kTinyScene3 = R"(
-format: 1
-name: tiny-scene3
-bounds: [[-150, -150], [150, 150]]
-start: {position: [-120, -120], heading: 0.785}
-goal: {position: [120, 120], tolerance: 10}
-vessel: {speed: 10, max_yaw_rate: 0.8, max_accel: 2, max_yaw_accel: 1.6, radius: 3}
-current:
-  eddies:
-    - {center: [50, -50], a: [100, 100], core_radius: 40}
-  variation: {center_jitter: 5, peak_speed: [0, 3], period: 5, seed: 3}
-obstacles:
-  inflation: 1.3
-  static:
-    - polygon: [[-60, 20], [-40, 20], [-40, 40], [-60, 40]]
-ships:
-  - {name: TS1, radius: 5, start: [100, -60], velocity: [-5, 0]}
-planner: {grid_resolution: 10, reference_resolution: 10, rrt_iterations: 200, sim_time_limit: 120}
-)";
+const std::string kTinyScene3 = test_support::smallSceneYaml(
+    {.name = "tiny-scene3",
+     .start = "{position: [-120, -120], heading: 0.785}",
+     .goal = "{position: [120, 120], tolerance: 10}",
+     .eddy = "{center: [50, -50], a: [100, 100], core_radius: 40}",
+     .island = "[[-60, 20], [-40, 20], [-40, 40], [-60, 40]]",
+     .current_extra = "  variation: {center_jitter: 5, peak_speed: [0, 3], period: 5, seed: 3}\n",
+     .extra = "ships:\n  - {name: TS1, radius: 5, start: [100, -60], velocity: [-5, 0]}\n"
+              "planner: {grid_resolution: 10, reference_resolution: 10, rrt_iterations: 200, sim_time_limit: 120}\n"});
 
 class BenchTablesTest : public ::testing::Test {
  protected:

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../src/global/ompl_planners.hpp"
+#include "small_scene.hpp"
 #include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/global/planner.hpp"
 #include "usvplan/data/scenario_loader.hpp"
@@ -18,21 +19,11 @@ namespace usvplan {
 namespace {
 
 // 300 m x 300 m, one island between start and goal, one eddy (eq. 1, scene 1's strength scaled).
-const char* kSmallScene = R"(
-format: 1
-name: ompl-small
-bounds: [[-150, -150], [150, 150]]
-start: {position: [-120, -120], heading: 0.78}
-goal: {position: [120, 120], tolerance: 5}
-vessel: {speed: 10, max_yaw_rate: 0.8, max_accel: 2, max_yaw_accel: 1.6, radius: 3}
-current:
-  eddies:
-    - {center: [60, -70], a: [200, 200], core_radius: 40}
-obstacles:
-  inflation: 1.3
-  static:
-    - polygon: [[-20, -20], [20, -20], [20, 20], [-20, 20]]
-)";
+const std::string kSmallScene = test_support::smallSceneYaml({.name = "ompl-small",
+                                                              .start = "{position: [-120, -120], heading: 0.78}",
+                                                              .goal = "{position: [120, 120], tolerance: 5}",
+                                                              .eddy = "{center: [60, -70], a: [200, 200], core_radius: 40}",
+                                                              .island = "[[-20, -20], [20, -20], [20, 20], [-20, 20]]"});
 
 Scenario smallScene() { return loadScenarioFromString(kSmallScene, ".", "ompl-small.yaml"); }
 
