@@ -33,16 +33,17 @@ InputError refusal(const std::string& yaml) { return test_support::scenarioRefus
 
 using test_support::replaced;
 
-// Three vessels, six targets, one island, still water: small enough to plan in milliseconds.
-const std::string kFleet = R"(format: 1
-name: fleet-test
-bounds: [[-300, -300], [300, 300]]
+// The tests' water: 600 m square, one island in the middle, still water.
+const std::string kMap = R"(bounds: [[-300, -300], [300, 300]]
 vessel: {speed: 5, radius: 2}
 obstacles:
   inflation: 1.2
   static:
     - polygon: [[-30, -30], [30, -30], [30, 30], [-30, 30]]
-fleet:
+)";
+
+// Three vessels, six targets: small enough to plan in milliseconds.
+const std::string kFleet = "format: 1\nname: fleet-test\n" + kMap + R"(fleet:
   - {name: A, start: {position: [-250, -250], heading: 0.7854}}
   - {name: B, start: {position: [250, -250], heading: 2.3}, vessel: {speed: 4}, goal: {position: [250, 250], tolerance: 8}}
   - {name: C, start: {position: [-250, 250]}}
@@ -445,16 +446,8 @@ TEST(FleetSimulation, EveryTargetIsReachedByItsVesselAndTheTimesAddUp) {
 TEST(FleetSimulation, AFleetOfOneSailsAsTheSingleVesselScenario) {
   // The fleet machinery (own scenario, split step, ship-state hook) changes nothing by itself:
   // a deterministic planner pair sails a fleet of one exactly as the scenario without fleet.
-  const std::string single = R"(format: 1
-name: single
-bounds: [[-300, -300], [300, 300]]
-start: {position: [-250, -250], heading: 0.7854}
+  const std::string single = "format: 1\nname: single\n" + kMap + R"(start: {position: [-250, -250], heading: 0.7854}
 goal: {position: [250, 250], tolerance: 8}
-vessel: {speed: 5, radius: 2}
-obstacles:
-  inflation: 1.2
-  static:
-    - polygon: [[-30, -30], [30, -30], [30, 30], [-30, 30]]
 ships:
   - {name: S, radius: 3, start: [200, -100], velocity: [-3, 1]}
 )";

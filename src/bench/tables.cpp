@@ -116,17 +116,17 @@ struct SummaryColumn {
 };
 
 const std::vector<SummaryColumn>& summaryColumns(int table) {
+  // The columns both kinds of table have, each written once.
+  static const SummaryColumn length{"path_length", "path length (m)", 1, true, true, 1.0};
+  static const SummaryColumn time{"sailing_time", "sailing time (s)", 2, true, true, 1.0};
+  static const SummaryColumn compute{"compute_time", "compute (s)", 3, false, false, 1.0};
   static const std::vector<SummaryColumn> global = {
-      {"path_length", "path length (m)", 1, true, true, 1.0},
-      {"sailing_time", "sailing time (s)", 2, true, true, 1.0},
-      {"compute_time", "compute (s)", 3, false, false, 1.0},
+      length, time, compute,
       {"iterations", "iterations", 0, false, false, 1.0},
       {"gap_to_reference", "gap to ref (%)", 2, true, true, 100.0},
   };
   static const std::vector<SummaryColumn> sim = {
-      {"compute_time", "compute (s)", 3, false, false, 1.0},
-      {"path_length", "path length (m)", 1, true, true, 1.0},
-      {"sailing_time", "sailing time (s)", 2, true, true, 1.0},
+      compute, length, time,
       {"collisions", "collisions", 2, false, true, 1.0},
       {"min_cpa", "min CPA (m)", 1, false, false, 1.0},
       {"compliance", "compliant (%)", 0, false, false, 100.0},

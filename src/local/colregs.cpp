@@ -92,8 +92,14 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
   const EncounterAssessment a =
       classifyEncounter(own_position, own_heading, own_velocity, other_position, other_velocity, th_);
   const double release_after = margins.release_after;
-  const bool over = encounterOver(a.geometry, th_) && (a.geometry.cpa.tcpa < -release_after || release_after <= 0.0 ||
-                                                       a.geometry.range > th_.range);
+  bool over = encounterOver(a.geometry, th_) &&
+              (a.geometry.cpa.tcpa < -release_after || release_after <= 0.0 || a.geometry.range > th_.range);
+  const bool give_way = e.type == EncounterType::HeadOn || e.type == EncounterType::CrossingGiveWay;
+  if (over && give_way && margins.resume_velocity && a.geometry.range <= th_.range) {
+    const Vec2 v = *margins.resume_velocity;
+    const double course = v.squaredNorm() > 0.0 ? v.angle() : own_heading;
+    over = !classifyEncounter(own_position, course, v, other_position, other_velocity, th_).geometry.risk;
+  }
   if (e.type != EncounterType::None && over) e = LatchedEncounter{};  // released
   if (e.type == EncounterType::None && a.type != EncounterType::None) {
     e.type = a.type;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "usvplan/cost/sailing_time.hpp"
 #include "usvplan/local/dwa_params.hpp"
 
 namespace usvplan {
@@ -270,6 +271,14 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
 
   std::vector<Duty> acting, standing;
   bool starboard_only = false, must_alter = false;
+  // The ground velocity of resuming the route (toward the lookahead point, crabbing against the
+  // current at the present speed): a duty ends only once that would not close on the ship again.
+  std::optional<Vec2> resume_v;
+  if (const Vec2 los = ctx.lookahead - ctx.own.position; los.norm() > 1e-9) {
+    const Vec2 current = ctx.scenario->current->at(ctx.own.position, ctx.t);
+    const double u = std::max(ctx.own.u, 1e-3);
+    resume_v = Vec2::polar(u, crabHeading(current, los.normalized(), u)) + current;
+  }
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
     // A track's TCPA near the CPA is uncertain by about its position sigma over the closing speed:
@@ -278,8 +287,9 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const double closing = std::max((s.velocity - own_v).norm(), 0.1);
     const double tcpa_sigma = s.position_sigma / closing;
     const LatchMargins margins{.release_after = params_.colregs_release_sigmas * tcpa_sigma,
-                                          .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
-                                          .act_range = params_.colregs_act_sigmas * s.position_sigma};
+                               .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
+                               .act_range = params_.colregs_act_sigmas * s.position_sigma,
+                               .resume_velocity = resume_v};
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
                                               s.position, s.velocity, spec.radius + s.radius, margins);
     Duty duty{i, &e, th.dcpa_safe};

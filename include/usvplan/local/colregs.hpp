@@ -8,6 +8,7 @@
 // Frame: x east, y north, angles counter-clockwise from east. A positive relative bearing is on
 // the port side, a negative one on the starboard side, and a starboard turn is a negative yaw rate.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,11 @@ struct LatchMargins {
   double release_after{0};  ///< s: the encounter is over only once TCPA < -release_after
   double act_tcpa{0};       ///< s: Rule 17(b)'s TCPA threshold is lowered by this
   double act_range{0};      ///< m: and its range threshold
+  /// Rule 8(d), "until the other vessel is finally past and clear": the ground velocity the
+  /// vessel would take to resume its route. When given, a head-on or give-way duty is not over while that
+  /// velocity would make the ship a risk of collision again (the resumed course would close on
+  /// it: BELT FERRY in the coast demo).
+  std::optional<Vec2> resume_velocity;
 };
 
 /// Latches each ship's type at its first classification with a risk of collision and releases
