@@ -20,5 +20,8 @@ Runner registerTune(CLI::App& app);
 Runner registerRobust(CLI::App& app);
 Runner registerParams(CLI::App& app);
 Runner registerPlanners(CLI::App& app);
+Runner registerLive(CLI::App& app);
+Runner registerReplayLog(CLI::App& app);
+Runner registerHil(CLI::App& app);
 
 }  // namespace usvplan::cli

@@ -47,6 +47,9 @@ int main(int argc, char** argv) {
   add(&usvplan::cli::registerRobust);
   add(&usvplan::cli::registerParams);
   add(&usvplan::cli::registerPlanners);
+  add(&usvplan::cli::registerLive);
+  add(&usvplan::cli::registerReplayLog);
+  add(&usvplan::cli::registerHil);
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include "usvplan/mission/mission_params.hpp"
 #include "usvplan/local/tracker_params.hpp"
 #include "usvplan/sim/judge_params.hpp"
+#include "usvplan/sim/live_params.hpp"
 #include "usvplan/sim/sim_params.hpp"
 
 namespace usvplan {
@@ -39,6 +40,7 @@ std::vector<const ParamGroup*> parameterGroups() {
   addOnce(groups, &SimParams::group());
   addOnce(groups, &TrackerParams::group());  // the simulator's sense stage, with `sensing:`
   addOnce(groups, &JudgeParams::group());
+  addOnce(groups, &LiveParams::group());  // usvplan live (live/voyage_loop.hpp)
   return groups;
 }
 
