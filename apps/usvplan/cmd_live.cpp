@@ -230,6 +230,8 @@ struct HilOptions {
   double ais_interval{2};
   double static_interval{30};
   double wait{60};
+  double command_timeout{2};
+  double silence{10};
   std::uint32_t first_mmsi{257990001};
 };
 
@@ -350,6 +352,8 @@ int runHil(const HilOptions& o) {
       }
     }
   };
+  double last_command_wall = 0;  // steady seconds of the last command heard
+  const auto steadyNow = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
   const auto drain = [&](double wall_seconds) -> bool {  // true when an autonomous command arrived
     bool autonomous = false;
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(0.0, wall_seconds));
@@ -362,6 +366,7 @@ int runHil(const HilOptions& o) {
         if (readCommand(*d, s, scenario.vessel, projection.eastAngle(s.position), remote, mode)) {
           if (mode == 'V') remote.command = {0.0, 0.0};  // void: the boat's own failsafe, stop
           autonomous = autonomous || mode == 'A';
+          last_command_wall = steadyNow();
         }
         continue;
       }
@@ -391,8 +396,17 @@ int runHil(const HilOptions& o) {
 
   const auto wall0 = std::chrono::steady_clock::now();
   double next_fix = 0, next_ais = o.ais_interval, next_static = o.static_interval;
+  std::string silent;
   while (!sim.done() && !g_signal.load()) {
     const double t = sim.time();
+    if ((steadyNow() - last_command_wall) * o.speed > o.silence) {
+      silent = fmt::format("no command heard for {:g} simulated s: the planner is gone", o.silence);
+      break;
+    }
+    if ((steadyNow() - last_command_wall) * o.speed > o.command_timeout && (remote.command.u != 0.0 || remote.command.r != 0.0)) {
+      remote.command = {0.0, 0.0};  // the boat's own failsafe: stop
+      std::cerr << fmt::format("hil: no command for {:g} simulated s: stopping the boat\n", o.command_timeout);
+    }
     const double ahead =
         t / o.speed - std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     drain(ahead);
@@ -410,7 +424,8 @@ int runHil(const HilOptions& o) {
   }
   const bool interrupted = g_signal.load() != 0;
   const SimResult& r = sim.finish();
-  std::string s = fmt::format("hil: {} after {:.1f} s: {}\n", interrupted ? "interrupted" : "done", sim.time(), r.message);
+  std::string s = fmt::format("hil: {} after {:.1f} s: {}\n", interrupted ? "interrupted" : silent.empty() ? "done" : silent,
+                              sim.time(), r.reached_goal ? r.message : "goal not reached");
   s += fmt::format("  sailed {:.1f} m in {:.2f} s; {} collision(s)\n", r.path_length, r.sailing_time, r.collisions);
   for (const CollisionEvent& e : r.collision_events)
     s += fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
@@ -472,6 +487,9 @@ Runner registerHil(CLI::App& app) {
       ->check(CLI::Range(0.1, 600.0))
       ->capture_default_str();
   sub->add_option("--wait", o->wait, "Real seconds to wait for the first autonomous command")->capture_default_str();
+  sub->add_option("--command-timeout", o->command_timeout, "Simulated seconds without a command before the boat stops itself")
+      ->capture_default_str();
+  sub->add_option("--silence", o->silence, "Simulated seconds without a command before hil ends the voyage")->capture_default_str();
   sub->add_option("--json", o->json, "Write the result (collisions, encounters, the judge's verdicts) as JSON to F");
   return [o] { return runHil(*o); };
 }

@@ -311,7 +311,7 @@ struct VoyageLoop::Impl {
     if (fresh && guidance && !arrived) {
       guidance->update(own.position);
       replan(t, now);
-      if (distance(own.position, objective()) <= sc.goal.tolerance) {
+      if (distance(own.position, objective()) <= std::max(0.0, sc.goal.tolerance - params.live_goal_margin)) {
         arrived = true;
         note(now, fmt::format("at the goal: {:.1f} m from it", distance(own.position, objective())));
         safe = true;
