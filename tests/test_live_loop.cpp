@@ -369,12 +369,19 @@ TEST(LiveWholeLoop, HilAndLiveThroughGpsdSailScene2LikeTheSimulation) {
   const Scenario sc = loadScenario(kScenes / "scene2-ships.yaml");
   const SimResult ref = simulate(sc, "coc-rrtstar", "proposed");
   ASSERT_TRUE(ref.reached_goal);
-  EXPECT_TRUE(r.at("reached_goal").get<bool>());
+  // The goal is reached when the simulator's boat enters its tolerance, or when live stops at
+  // the goal by its own estimate with the boat at most 1 m outside it (hil --arrival-slack): the
+  // estimate and the truth differ by gpsd's latency times the speed.
+  const bool sim_reached = r.at("reached_goal").get<bool>();
+  const auto& h = r.at("hil");
+  EXPECT_TRUE(sim_reached || (h.at("planner_arrived").get<bool>() && h.at("arrival_distance").get<double>() <= 11.0))
+      << hil.output();
   EXPECT_EQ(r.at("collisions").get<int>(), 0) << hil.output();
   ASSERT_EQ(r.at("encounters").size(), ref.encounters.size()) << hil.output();
   // Tolerances: the loop is asynchronous (fixes at 5 Hz, 1 cm and 0.01° resolution, gpsd's
   // latency, two clocks), so the track differs from the in-process run by metres, not more.
-  const double t_hil = r.at("sailing_time").get<double>(), len_hil = r.at("path_length").get<double>();
+  const double t_hil = sim_reached ? r.at("sailing_time").get<double>() : h.at("arrival_time").get<double>();
+  const double len_hil = r.at("path_length").get<double>();
   EXPECT_NEAR(t_hil, ref.sailing_time, 0.05 * ref.sailing_time) << hil.output();
   EXPECT_NEAR(len_hil, ref.path_length, 0.05 * ref.path_length) << hil.output();
   for (std::size_t i = 0; i < ref.encounters.size(); ++i) {

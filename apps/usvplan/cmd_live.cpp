@@ -35,6 +35,7 @@
 #include "usvplan/live/voyage_loop.hpp"
 #include "usvplan/report/sim_json.hpp"
 #include "usvplan/sim/simulator.hpp"
+#include "usvplan/vessel/model.hpp"
 #ifdef USVPLAN_HAVE_GPSD
 #include "usvplan/live/gpsd_client.hpp"
 #endif
@@ -232,6 +233,7 @@ struct HilOptions {
   double wait{60};
   double command_timeout{2};
   double silence{10};
+  double arrival_slack{1};
   std::uint32_t first_mmsi{257990001};
 };
 
@@ -242,6 +244,7 @@ class RemoteCommand : public LocalPlanner {
   LocalDecision decide(const LocalContext&) override { return {command, note}; }
   VesselCommand command;
   std::string note;
+  bool arrived{false};  ///< the planner said "arrived" (the JSON line)
 };
 
 /// Reads one datagram of commands: $PUSVS first, else the JSON line, else APB's heading to steer
@@ -257,6 +260,8 @@ bool readCommand(const std::string& datagram, const VesselState& own, const Vess
         out.command = {j.at("speed").get<double>(), j.at("r").get<double>()};
         mode = j.value("mode", std::string("A")).front();
         out.note = j.value("note", "");
+        // The loop's stop at the goal (its note; "arrived" is APB's arrival circle of the waypoint).
+        out.arrived = out.arrived || out.note.rfind("safe state: at the goal", 0) == 0;
         return true;
       } catch (const std::exception&) {
         continue;
@@ -302,8 +307,7 @@ int runHil(const HilOptions& o) {
 
   const UtcSeconds utc0 = std::floor(wallNow());
   unsigned seq = 0;
-  const auto emitOwn = [&](double t) {
-    const VesselState& s = sim.own();
+  const auto emitState = [&](double t, const VesselState& s) {
     const double east = projection.eastAngle(s.position);
     const LatLon g = projection.toLatLon(s.position);
     const Vec2 v = VesselModel::groundVelocity(s, scenario.current->at(s.position, t));
@@ -318,6 +322,7 @@ int runHil(const HilOptions& o) {
     gpsd.send(live::encodeGga(n));
     gpsd.send(live::encodeRmc(n));
   };
+  const auto emitOwn = [&](double t) { emitState(t, sim.own()); };
   const auto emitShips = [&](double t, bool statics) {
     const auto& ships = sim.ships();
     for (std::size_t i = 0; i < ships.size(); ++i) {
@@ -380,7 +385,7 @@ int runHil(const HilOptions& o) {
   emitShips(0.0, true);
   bool started = false;
   while (waited < o.wait && !g_signal.load()) {
-    emitOwn(0.0);
+    emitState(0.0, sim.own());  // underway at service speed, as the simulation starts
     if (std::fmod(waited, o.ais_interval) < fix_period / o.speed) emitShips(0.0, false);
     if (drain(fix_period / o.speed)) {
       started = true;
@@ -397,8 +402,13 @@ int runHil(const HilOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   double next_fix = 0, next_ais = o.ais_interval, next_static = o.static_interval;
   std::string silent;
+  std::optional<double> live_arrival;  // the boat's distance from the goal when the planner said it had arrived
   while (!sim.done() && !g_signal.load()) {
     const double t = sim.time();
+    if (remote.arrived) {
+      live_arrival = distance(sim.own().position, scenario.goal.position);
+      break;
+    }
     if ((steadyNow() - last_command_wall) * o.speed > o.silence) {
       silent = fmt::format("no command heard for {:g} simulated s: the planner is gone", o.silence);
       break;
@@ -424,9 +434,33 @@ int runHil(const HilOptions& o) {
   }
   const bool interrupted = g_signal.load() != 0;
   const SimResult& r = sim.finish();
+  std::string after;
+  if (r.reached_goal && !interrupted) {
+    // The judge has its figures; the boat sails on under the commands until the planner, which
+    // only estimates where the boat is, sees the goal too and stops commanding.
+    const auto model = makeVesselModel(scenario.vessel);
+    VesselState s = sim.own();
+    const double dt = 0.1, t_goal = sim.time();
+    double t = t_goal, next = t_goal;
+    while (!g_signal.load() && !remote.arrived && steadyNow() - last_command_wall < 1.0 && t - t_goal < o.silence) {
+      if (t >= next - 1e-9) {
+        emitState(t, s);
+        next += fix_period;
+      }
+      drain(dt / o.speed);
+      s = model->step(s, remote.command, scenario.current->at(s.position, t), dt);
+      t += dt;
+    }
+    after = fmt::format("  after the goal: the commands stopped {:.1f} s later, {:.1f} m from the goal\n", t - t_goal,
+                        distance(s.position, scenario.goal.position));
+  }
   std::string s = fmt::format("hil: {} after {:.1f} s: {}\n", interrupted ? "interrupted" : silent.empty() ? "done" : silent,
                               sim.time(), r.reached_goal ? r.message : "goal not reached");
   s += fmt::format("  sailed {:.1f} m in {:.2f} s; {} collision(s)\n", r.path_length, r.sailing_time, r.collisions);
+  s += after;
+  if (live_arrival)
+    s += fmt::format("  the planner stopped at the goal by its estimate at t = {:.2f} s, {:.2f} m from it (tolerance {:g} m)\n",
+                     sim.time(), *live_arrival, scenario.goal.tolerance);
   for (const CollisionEvent& e : r.collision_events)
     s += fmt::format("  collision with {} at t = {:.2f} s, ({:.1f}, {:.1f})\n", e.with, e.t, e.position.x, e.position.y);
   for (const EncounterRecord& e : r.encounters)
@@ -437,9 +471,13 @@ int runHil(const HilOptions& o) {
     std::ofstream out(o.json, std::ios::binary);
     if (!out) throw InputError("", "--json", fmt::format("cannot write '{}'", o.json));
     SimJsonOptions jo;
-    out << simResultToJson(r, &scenario, jo).dump(2) << '\n';
+    nlohmann::json j = simResultToJson(r, &scenario, jo);
+    j["hil"] = {{"planner_arrived", remote.arrived},
+                {"arrival_distance", live_arrival ? nlohmann::json(*live_arrival) : nlohmann::json(nullptr)},
+                {"arrival_time", live_arrival ? nlohmann::json(sim.time()) : nlohmann::json(nullptr)}};
+    out << j.dump(2) << '\n';
   }
-  return r.reached_goal ? 0 : 1;
+  return r.reached_goal || (live_arrival && *live_arrival <= scenario.goal.tolerance + o.arrival_slack) ? 0 : 1;
 }
 
 }  // namespace
@@ -490,6 +528,9 @@ Runner registerHil(CLI::App& app) {
   sub->add_option("--command-timeout", o->command_timeout, "Simulated seconds without a command before the boat stops itself")
       ->capture_default_str();
   sub->add_option("--silence", o->silence, "Simulated seconds without a command before hil ends the voyage")->capture_default_str();
+  sub->add_option("--arrival-slack", o->arrival_slack,
+                  "m: the planner's own arrival counts as the goal's when the boat is within the tolerance plus this (exit 0)")
+      ->capture_default_str();
   sub->add_option("--json", o->json, "Write the result (collisions, encounters, the judge's verdicts) as JSON to F");
   return [o] { return runHil(*o); };
 }
