@@ -8,20 +8,15 @@ namespace usvplan::cli {
 
 using Runner = std::function<int()>;
 
+/// The sub-commands in the order `usvplan --help` lists them: X(Name) for each registerName.
+/// A new sub-command is one file with its register function and one entry here.
+#define USVPLAN_CLI_COMMANDS(X) \
+  X(Check) X(Plan) X(Simulate) X(Bench) X(Vessel) X(Sweep) X(Tune) X(Robust) X(Params) X(Planners) X(Live) X(ReplayLog) X(Hil)
+
 /// Each register function adds its sub-command to `app` and returns the function to run when
 /// that sub-command was chosen.
-Runner registerCheck(CLI::App& app);
-Runner registerPlan(CLI::App& app);
-Runner registerSimulate(CLI::App& app);
-Runner registerBench(CLI::App& app);
-Runner registerVessel(CLI::App& app);
-Runner registerSweep(CLI::App& app);
-Runner registerTune(CLI::App& app);
-Runner registerRobust(CLI::App& app);
-Runner registerParams(CLI::App& app);
-Runner registerPlanners(CLI::App& app);
-Runner registerLive(CLI::App& app);
-Runner registerReplayLog(CLI::App& app);
-Runner registerHil(CLI::App& app);
+#define USVPLAN_DECLARE_COMMAND(Name) Runner register##Name(CLI::App& app);
+USVPLAN_CLI_COMMANDS(USVPLAN_DECLARE_COMMAND)
+#undef USVPLAN_DECLARE_COMMAND
 
 }  // namespace usvplan::cli

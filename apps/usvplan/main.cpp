@@ -37,19 +37,9 @@ int main(int argc, char** argv) {
     auto subs = app.get_subcommands({});
     if (subs.size() > before) commands.emplace_back(subs.back(), std::move(run));
   };
-  add(&usvplan::cli::registerCheck);
-  add(&usvplan::cli::registerPlan);
-  add(&usvplan::cli::registerSimulate);
-  add(&usvplan::cli::registerBench);
-  add(&usvplan::cli::registerVessel);
-  add(&usvplan::cli::registerSweep);
-  add(&usvplan::cli::registerTune);
-  add(&usvplan::cli::registerRobust);
-  add(&usvplan::cli::registerParams);
-  add(&usvplan::cli::registerPlanners);
-  add(&usvplan::cli::registerLive);
-  add(&usvplan::cli::registerReplayLog);
-  add(&usvplan::cli::registerHil);
+#define USVPLAN_ADD_COMMAND(Name) add(&usvplan::cli::register##Name);
+  USVPLAN_CLI_COMMANDS(USVPLAN_ADD_COMMAND)
+#undef USVPLAN_ADD_COMMAND
 
   try {
     app.parse(argc, argv);

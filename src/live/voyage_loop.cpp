@@ -104,22 +104,19 @@ struct VoyageLoop::Impl {
   void log(const Json& j) const {
     if (options.log) options.log(dump(j));
   }
-  void note(UtcSeconds t, const std::string& text) const {
+  /// One log line {"class": what, "t": t, key: text}.
+  void logText(const char* what, UtcSeconds t, const char* key, const std::string& text) const {
     Json j;
-    j["class"] = "NOTE";
+    j["class"] = what;
     j["t"] = t;
-    j["text"] = text;
+    j[key] = text;
     log(j);
+  }
+  void note(UtcSeconds t, const std::string& text) const {
+    logText("NOTE", t, "text", text);
     if (options.say) options.say(text);
   }
-
-  void heard(UtcSeconds t, const std::string& line) const {
-    Json j;
-    j["class"] = "HEARD";
-    j["t"] = t;
-    j["line"] = line;
-    log(j);
-  }
+  void heard(UtcSeconds t, const std::string& line) const { logText("HEARD", t, "line", line); }
 
   void hearFix(const OwnFix& f) {
     heard(f.utc_received, f.json);
