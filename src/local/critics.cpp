@@ -267,7 +267,8 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   note_.clear();
   const ColregsThresholds& th = latch_.thresholds();
   const VesselSpec& spec = ctx.scenario->vessel;
-  const Vec2 own_v = VesselModel::groundVelocity(ctx.own, ctx.scenario->current->at(ctx.own.position, ctx.t));
+  const Vec2 current = ctx.scenario->current->at(ctx.own.position, ctx.t);
+  const Vec2 own_v = VesselModel::groundVelocity(ctx.own, current);
 
   std::vector<Duty> acting, standing;
   bool starboard_only = false, must_alter = false;
@@ -275,7 +276,6 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   // current at the present speed): a duty ends only once that would not close on the ship again.
   std::optional<Vec2> resume_v;
   if (const Vec2 los = ctx.lookahead - ctx.own.position; los.norm() > 1e-9) {
-    const Vec2 current = ctx.scenario->current->at(ctx.own.position, ctx.t);
     const double u = std::max(ctx.own.u, 1e-3);
     resume_v = Vec2::polar(u, crabHeading(current, los.normalized(), u)) + current;
   }
