@@ -456,6 +456,11 @@ TEST(CoastlineReader, RefusesOpenLinesAndBadJson) {
   spit(dir / "broken.geojson", R"({"type": "FeatureCollection", "features": [)");
   EXPECT_NE(refusal([&] { readCoastline(dir / "broken.geojson", kArea, LocalProjection(kOslo)); }).find("not valid JSON"),
             std::string::npos);
+  // A number beyond double's range is nlohmann's out_of_range, not a parse_error: refused as well
+  // (found by fuzz_geojson in CI; it escaped as an uncaught exception).
+  spit(dir / "huge.geojson", R"({"type": "Point", "coordinates": [59e905, 1]})");
+  EXPECT_NE(refusal([&] { readCoastline(dir / "huge.geojson", kArea, LocalProjection(kOslo)); }).find("not valid JSON"),
+            std::string::npos);
   EXPECT_NE(refusal([&] { readCoastline(kData / "coast.geojson", kArea, std::nullopt); }).find("needs origin"),
             std::string::npos);
 }

@@ -688,7 +688,7 @@ void forEachJsonLine(const std::filesystem::path& file,
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range on a number overflow
       throw InputError(where, "", std::string("not JSON: ") + e.what());
     }
     line(j, where);

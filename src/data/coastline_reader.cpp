@@ -206,7 +206,7 @@ void readGeoJson(Reading& rd, const std::filesystem::path& path) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number like 59e905
     rd.fail("", fmt::format("is not valid JSON: {}", e.what()));
   }
   if (!doc.is_object() || !doc.contains("type") || !doc["type"].is_string())
