@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# shellcheck disable=SC2154  # out and bench_args are set by parse_shard_args (lib/shards.bash)
 # The encounter benchmark as separate processes through GNU parallel, then one merge
 # (docs/encounters.md, "Many processes, many machines"):
 #
@@ -14,20 +15,11 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=lib/shards.bash
 source "$root/scripts/lib/shards.bash"
-shards=4 jobs="" cli="$root/build/usvplan"
-usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
-while getopts "n:j:c:h" flag; do
-  case $flag in
-    n) shards=$OPTARG ;;
-    j) jobs=$OPTARG ;;
-    c) cli=$OPTARG ;;
-    *) usage ;;
-  esac
-done
-shift $((OPTIND - 1))
-[ $# -ge 1 ] || usage
-out=$1
-shift
+shards=4 cli="$root/build/usvplan"
+opt_j=""
+parse_shard_args "j:" "$@"
+set -- "${bench_args[@]}"
+jobs=$opt_j
 check_shard_run encounters-parallel "$shards" "$cli"
 command -v parallel > /dev/null || { echo "encounters-parallel: GNU parallel not found (scripts/install-deps.sh)" >&2; exit 2; }
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# shellcheck disable=SC2154  # out and bench_args are set by parse_shard_args (lib/shards.bash)
 # The encounter benchmark on a Slurm cluster (docs/encounters.md, "Many processes, many
 # machines"): one shard per array task, then a merge job that waits for the whole array.
 #
@@ -13,21 +14,11 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=lib/shards.bash
 source "$root/scripts/lib/shards.bash"
-shards=16 cli="$root/build/usvplan" partition="" limit="01:00:00"
-usage() { sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
-while getopts "n:c:p:t:h" flag; do
-  case $flag in
-    n) shards=$OPTARG ;;
-    c) cli=$OPTARG ;;
-    p) partition=$OPTARG ;;
-    t) limit=$OPTARG ;;
-    *) usage ;;
-  esac
-done
-shift $((OPTIND - 1))
-[ $# -ge 1 ] || usage
-out=$1
-shift
+shards=16 cli="$root/build/usvplan"
+opt_p="" opt_t="01:00:00"
+parse_shard_args "p:t:" "$@"
+set -- "${bench_args[@]}"
+partition=$opt_p limit=$opt_t
 check_shard_run encounters-slurm "$shards" "$cli"
 command -v sbatch > /dev/null || { echo "encounters-slurm: sbatch not found (is this a Slurm login node?)" >&2; exit 2; }
 cli="$(cd "$(dirname "$cli")" && pwd)/$(basename "$cli")"
@@ -35,14 +26,14 @@ mkdir -p "$out/slurm"
 out="$(cd "$out" && pwd)"
 fresh_shard_folder "$out"
 
-bench_args=$(printf '%q ' "$@")
+bench_line=$(printf '%q ' "$@")
 common=(--parsable --time="$limit" --output="$out/slurm/%x-%A_%a.log")
 [ -n "$partition" ] && common+=(--partition="$partition")
 # shellcheck disable=SC2206
 [ -n "${SBATCH_EXTRA:-}" ] && common+=(${SBATCH_EXTRA})
 
 array_id=$(sbatch "${common[@]}" --job-name=usvplan-encounters --array="0-$((shards - 1))" --ntasks=1 --cpus-per-task=1 \
-  --wrap="exec '$cli' bench --encounters $bench_args --shard \"\$SLURM_ARRAY_TASK_ID/$shards\" --out '$out/shards'")
+  --wrap="exec '$cli' bench --encounters $bench_line --shard \"\$SLURM_ARRAY_TASK_ID/$shards\" --out '$out/shards'")
 merge_id=$(sbatch "${common[@]}" --job-name=usvplan-encounters-merge --dependency="afterok:$array_id" --ntasks=1 \
   --wrap="exec '$cli' bench --merge '$out/shards' --out '$out'")
 echo "encounters-slurm: array job $array_id ($shards shards), merge job $merge_id -> $out/encounters.{jsonl,md,csv,png}"

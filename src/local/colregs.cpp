@@ -23,17 +23,17 @@ const char* encounterTypeName(EncounterType type) {
   return "none";
 }
 
+// Every threshold has its row in the sources table (a new field without one would stay 0).
+#define USVPLAN_COUNT_SOURCE(field, planner, judge) +1
+static_assert(sizeof(ColregsThresholds) == (0 USVPLAN_COLREGS_THRESHOLD_SOURCES(USVPLAN_COUNT_SOURCE)) * sizeof(double));
+#undef USVPLAN_COUNT_SOURCE
+
 ColregsThresholds colregsThresholds(const ColregsParams& p) {
-  return {.range = p.colregs_range,
-          .tcpa_max = p.colregs_tcpa_max,
-          .dcpa_safe = p.colregs_dcpa_safe,
-          .headon_sector = p.headon_sector,
-          .overtaking_sector = p.overtaking_sector,
-          .headon_doubt_sector = p.colregs_headon_doubt_sector,
-          .standon_act_tcpa = p.colregs_standon_act_tcpa,
-          .standon_act_margin = p.colregs_standon_act_margin,
-          .standon_act_range = p.colregs_standon_act_range,
-          .min_ship_speed = p.colregs_min_ship_speed};
+  ColregsThresholds t{};
+#define USVPLAN_FROM_PLANNER(field, planner, judge) t.field = p.planner;
+  USVPLAN_COLREGS_THRESHOLD_SOURCES(USVPLAN_FROM_PLANNER)
+#undef USVPLAN_FROM_PLANNER
+  return t;
 }
 
 ClosestApproach closestApproach(Vec2 rel_position, Vec2 rel_velocity) {

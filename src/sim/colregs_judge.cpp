@@ -83,16 +83,11 @@ bool inAny(const std::vector<std::pair<double, double>>& intervals, double t) {
 }  // namespace
 
 ColregsThresholds judgeThresholds(const JudgeParams& p) {
-  return {.range = p.judge_range,
-          .tcpa_max = p.judge_tcpa_max,
-          .dcpa_safe = p.judge_dcpa_safe,
-          .headon_sector = p.judge_headon_sector,
-          .overtaking_sector = p.judge_overtaking_sector,
-          .headon_doubt_sector = p.judge_headon_doubt_sector,
-          .standon_act_tcpa = p.judge_standon_act_tcpa,
-          .standon_act_margin = p.judge_standon_act_margin,
-          .standon_act_range = p.judge_standon_act_range,
-          .min_ship_speed = p.judge_min_ship_speed};
+  ColregsThresholds t{};
+#define USVPLAN_FROM_JUDGE(field, planner, judge) t.field = p.judge;
+  USVPLAN_COLREGS_THRESHOLD_SOURCES(USVPLAN_FROM_JUDGE)
+#undef USVPLAN_FROM_JUDGE
+  return t;
 }
 
 ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double own_radius, double other_radius,

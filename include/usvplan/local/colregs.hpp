@@ -59,6 +59,20 @@ struct ColregsThresholds {
   double sideSector() const { return kPi - overtaking_sector; }
 };
 
+/// Where each threshold comes from: X(field, the planner's parameter, the judge's parameter).
+/// The planner and the judge read the same rules with their own values; this one table maps both.
+#define USVPLAN_COLREGS_THRESHOLD_SOURCES(X)                                 \
+  X(range, colregs_range, judge_range)                                       \
+  X(tcpa_max, colregs_tcpa_max, judge_tcpa_max)                              \
+  X(dcpa_safe, colregs_dcpa_safe, judge_dcpa_safe)                           \
+  X(headon_sector, headon_sector, judge_headon_sector)                       \
+  X(overtaking_sector, overtaking_sector, judge_overtaking_sector)           \
+  X(headon_doubt_sector, colregs_headon_doubt_sector, judge_headon_doubt_sector) \
+  X(standon_act_tcpa, colregs_standon_act_tcpa, judge_standon_act_tcpa)      \
+  X(standon_act_margin, colregs_standon_act_margin, judge_standon_act_margin) \
+  X(standon_act_range, colregs_standon_act_range, judge_standon_act_range)   \
+  X(min_ship_speed, colregs_min_ship_speed, judge_min_ship_speed)
+
 /// The planner's thresholds, from its COLREGs parameters.
 ColregsThresholds colregsThresholds(const ColregsParams& params);
 
