@@ -19,10 +19,7 @@ Scenario benchScene() {
   s.name = "bench-dwa";
   s.bounds = {{-500, -500}, {500, 500}};
   s.current = std::make_shared<EddyField>(std::vector<Eddy>{{{80, -120}, {150, 150}, 20, EddyModel::Spiral}});
-  std::vector<Polygon> islands{{{50, 25}, {75, 25}, {75, 50}, {50, 50}}, {{30, -70}, {55, -70}, {55, -40}, {30, -40}}};
-  s.islands = ObstacleMap(islands);
-  s.inflation = 1.3;
-  s.inflated_islands = s.islands.inflated(s.inflation);
+  s.setIslands({{{50, 25}, {75, 25}, {75, 50}, {50, 50}}, {{30, -70}, {55, -70}, {55, -40}, {30, -40}}}, 1.3);
   return s;
 }
 

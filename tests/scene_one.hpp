@@ -46,9 +46,7 @@ inline Scenario sceneOne(const std::string& name) {
   s.goal = {{355, 400}, 10.0};
   s.current = std::make_shared<EddyField>(std::vector<Eddy>{
       Eddy{{-27, -192}, {355, 355}, 77}, Eddy{{242, 232}, {617, 617}, 134}, Eddy{{-418, -81}, {292, -292}, 64}});
-  s.inflation = 1.3;
-  s.islands = ObstacleMap(sceneOneIslands());
-  s.inflated_islands = s.islands.inflated(s.inflation);
+  s.setIslands(sceneOneIslands(), 1.3);
   return s;
 }
 

@@ -23,11 +23,6 @@ Scenario openWater() {
   return s;
 }
 
-void setIslands(Scenario& s, std::vector<Polygon> polys) {
-  s.islands = ObstacleMap(std::move(polys));
-  s.inflated_islands = s.islands;
-  s.inflation = 1.0;
-}
 
 Polygon box(Vec2 lo, Vec2 hi) { return {{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}}; }
 
@@ -247,7 +242,7 @@ VesselCommand decideScaled(double k, bool dstar, bool normalise, bool ship_scene
   s.vessel.radius *= k;
   s.params.set("dwa_dist_cap", DwaParams{}.dwa_dist_cap * k);
   const double iy = ship_scene ? 12 : 66;
-  setIslands(s, {box(Vec2{40, iy} * k, Vec2{60, iy + 18} * k)});
+  s.setIslands({box(Vec2{40, iy} * k, Vec2{60, iy + 18} * k)}, 1.0);
   const auto model = makeKinematicModel(s.vessel);
   auto p = rawDwa(s.params, dstar, normalise);
   std::vector<ObservedShip> ships;
@@ -315,7 +310,7 @@ TEST(DwaDStar, SpeedFactorOfEq19OverTheObstaclesInPlay) {
 TEST(DwaDStar, InTheLoopTheSamplePassingTheShipWiderWins) {
   Scenario s = openWater();
   // An island 22 m to port of the track and a fast ship overtaking 22 m to starboard.
-  setIslands(s, {circlePolygon({60, 30}, 8)});
+  s.setIslands({circlePolygon({60, 30}, 8)}, 1.0);
   const auto model = makeKinematicModel(s.vessel);
   const auto ctx = context(s, *model, ownAt({0, 0}, 0, 10), {60, 0}, {{"TS1", 5, {-10, -30}, {14, 0}}});
   auto dwa = makeLocalPlanner("dwa", s.params);
@@ -330,7 +325,7 @@ TEST(DwaDStar, InTheLoopTheSamplePassingTheShipWiderWins) {
 
 TEST(DwaDeadEnd, WidensTheYawSamplesAndSlowsWhenTheWindowIsBlocked) {
   Scenario s = openWater();
-  setIslands(s, {box({40, -300}, {60, 300})});  // a wall 40 m ahead: no sample of the window clears it
+  s.setIslands({box({40, -300}, {60, 300})}, 1.0);  // a wall 40 m ahead: no sample of the window clears it
   const auto model = makeKinematicModel(s.vessel);
   auto p = makeLocalPlanner("proposed", s.params);
   const LocalDecision d = p->decide(context(s, *model, ownAt({0, 0}, 0, 10), {100, 0}));
@@ -342,7 +337,7 @@ TEST(DwaDeadEnd, WidensTheYawSamplesAndSlowsWhenTheWindowIsBlocked) {
 
 TEST(DwaDeadEnd, BrakesTowardFreeWaterWhenNothingIsAdmissible) {
   Scenario s = openWater();
-  setIslands(s, {box({8, -300}, {30, 300})});  // 8 m ahead at 10 m/s: cannot stop or turn
+  s.setIslands({box({8, -300}, {30, 300})}, 1.0);  // 8 m ahead at 10 m/s: cannot stop or turn
   const auto model = makeKinematicModel(s.vessel);
   for (const char* name : {"dwa", "dwa-colregs", "dwa-dstar", "proposed"}) {
     const LocalDecision d = makeLocalPlanner(name, s.params)->decide(context(s, *model, ownAt({0, 0}, 0.2, 10), {100, 0}));

@@ -32,12 +32,6 @@ Scenario openWater(Vec2 lo, Vec2 hi, std::shared_ptr<const CurrentField> current
   return s;
 }
 
-void setIslands(Scenario& s, std::vector<Polygon> polys, double inflation) {
-  s.inflation = inflation;
-  s.islands = ObstacleMap(polys);
-  s.inflated_islands = s.islands.inflated(inflation);
-}
-
 Polygon rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
 
 /// Scene 1 as scenarios/scene1-currents.yaml gives it: three eddies (eq. 1), 14 islands, E = 1.3.
@@ -171,7 +165,7 @@ TEST(GridPlanners, WalledInGoalIsInfeasibleQuickly) {
   // A closed box of four overlapping walls around the goal.
   Scenario s = openWater({-200, -200}, {200, 200}, std::make_shared<UniformField>(Vec2{0.5, 0}), {-150, -150},
                          {100, 100});
-  setIslands(s, {rect(50, 50, 150, 60), rect(50, 140, 150, 150), rect(50, 50, 60, 150), rect(140, 50, 150, 150)}, 1.0);
+  s.setIslands({rect(50, 50, 150, 60), rect(50, 140, 150, 150), rect(50, 50, 60, 150), rect(140, 50, 150, 150)}, 1.0);
   for (const char* name : kGridPlanners) {
     const PlanResult r = run(name, s);
     EXPECT_FALSE(r.feasible) << name;
@@ -208,7 +202,7 @@ TEST(GridPlanners, StartOrGoalOffTheGridIsInfeasibleWithAReason) {
   s.start.position = {10, 50};
   s.goal.position = {50, 130};
   EXPECT_NE(run("astar", s).message.find("goal (50, 130) is outside the bounds"), std::string::npos);
-  setIslands(s, {rect(0, 40, 20, 60)}, 1.0);
+  s.setIslands({rect(0, 40, 20, 60)}, 1.0);
   s.goal.position = {90, 50};
   EXPECT_NE(run("astar-time", s).message.find("inside inflated island 0"), std::string::npos);
 }
@@ -216,7 +210,7 @@ TEST(GridPlanners, StartOrGoalOffTheGridIsInfeasibleWithAReason) {
 TEST(GridPlanners, GoalInsideAnIslandEndsWithinTheTolerance) {
   // The goal sits in a 3 m square rock; free water lies within the 10 m tolerance.
   Scenario s = openWater({0, 0}, {200, 200}, std::make_shared<UniformField>(Vec2{1, 0}), {20, 20}, {150, 150});
-  setIslands(s, {rect(148.5, 148.5, 151.5, 151.5)}, 1.0);
+  s.setIslands({rect(148.5, 148.5, 151.5, 151.5)}, 1.0);
   for (const char* name : kGridPlanners) {
     const PlanResult r = run(name, s);
     expectValidPath(r, s);
@@ -228,7 +222,7 @@ TEST(GridPlanners, GoalInANarrowSlotIsReachedWithinTheTolerance) {
   // The goal is free water in a 2 m slot between two rocks: no 8-connected cell centre sees it
   // (astar ends at a centre within the tolerance); the longer time-planner moves reach it.
   Scenario s = openWater({0, 0}, {200, 200}, std::make_shared<UniformField>(Vec2{0, 0}), {20, 20}, {100, 100});
-  setIslands(s, {rect(95, 90, 105, 99), rect(95, 101, 105, 110)}, 1.0);
+  s.setIslands({rect(95, 90, 105, 99), rect(95, 101, 105, 110)}, 1.0);
   for (const char* name : kGridPlanners) {
     const PlanResult r = run(name, s);
     expectValidPath(r, s);

@@ -44,9 +44,7 @@ Scenario smallScenario() {
   s.start = {{-180, -180}, kPi / 4};
   s.goal = {{180, 180}, 10};
   s.current = std::make_shared<EddyField>(std::vector<Eddy>{Eddy{{60, 60}, {300, 300}, 40}});
-  s.inflation = 1.3;
-  s.islands = ObstacleMap({kIsland});
-  s.inflated_islands = s.islands.inflated(1.3);
+  s.setIslands({kIsland}, 1.3);
   s.ships.push_back(Ship{"TS1", 5.0, ShipTrack::constantVelocity({150, -150}, {-3, 3})});
   return s;
 }

@@ -14,9 +14,7 @@ Scenario stillWater() {
   s.start = {{20, 20}, 0.0};
   s.goal = {{380, 300}, 5.0};
   s.current = std::make_shared<UniformField>(Vec2{0, 0});
-  s.islands = ObstacleMap({Polygon{{150, 100}, {250, 100}, {250, 200}, {150, 200}}});
-  s.inflation = 1.3;
-  s.inflated_islands = s.islands.inflated(1.3);
+  s.setIslands({Polygon{{150, 100}, {250, 100}, {250, 200}, {150, 200}}}, 1.3);
   return s;
 }
 }  // namespace

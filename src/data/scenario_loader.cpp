@@ -1022,8 +1022,7 @@ void finishFleet(const Ctx& ctx, Draft& d) {
 Scenario finish(Draft& d, const Ctx& ctx) {
   Scenario& s = d.s;
   s.current = buildCurrent(d);
-  s.islands = ObstacleMap(d.islands);
-  s.inflated_islands = s.islands.inflated(s.inflation);
+  s.setIslands(d.islands, s.inflation);
   if (d.has_start) checkPlacement(ctx, d, s.start.position, d.start_where);
   if (d.has_goal || s.fleet.empty()) checkPlacement(ctx, d, s.goal.position, d.goal_where);
   for (std::size_t i = 0; i < s.fleet.size(); ++i) {

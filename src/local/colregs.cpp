@@ -28,13 +28,9 @@ const char* encounterTypeName(EncounterType type) {
 static_assert(sizeof(ColregsThresholds) == (0 USVPLAN_COLREGS_THRESHOLD_SOURCES(USVPLAN_COUNT_SOURCE)) * sizeof(double));
 #undef USVPLAN_COUNT_SOURCE
 
-ColregsThresholds colregsThresholds(const ColregsParams& p) {
-  ColregsThresholds t{};
 #define USVPLAN_FROM_PLANNER(field, planner, judge) t.field = p.planner;
-  USVPLAN_COLREGS_THRESHOLD_SOURCES(USVPLAN_FROM_PLANNER)
+USVPLAN_DEFINE_THRESHOLDS_FROM(colregsThresholds, ColregsParams, USVPLAN_FROM_PLANNER)
 #undef USVPLAN_FROM_PLANNER
-  return t;
-}
 
 ClosestApproach closestApproach(Vec2 rel_position, Vec2 rel_velocity) {
   const double w2 = rel_velocity.squaredNorm();

@@ -35,14 +35,10 @@ void validateFleet(const FleetProblem& p, const FleetOptions& o) {
                        fmt::format("has {} targets; vessels[0] has {} (the targets are shared)",
                                    p.vessels[v].targets(), p.vessels[0].targets()));
   }
-  if (o.exact_limit < 0 || o.exact_limit > kMaxFleetExactTargets)
-    throw InputError("", "exact_limit", fmt::format("is {}; it must be in [0, {}]", o.exact_limit, kMaxFleetExactTargets));
-  if (o.kicks < 0) throw InputError("", "kicks", fmt::format("is {}; it must be >= 0", o.kicks));
+  detail::validateBudget(o, kMaxFleetExactTargets);
   if (o.route_exact_limit < 0 || o.route_exact_limit > kMaxExactTargets)
     throw InputError("", "route_exact_limit",
                      fmt::format("is {}; it must be in [0, {}]", o.route_exact_limit, kMaxExactTargets));
-  if (o.lagrangian_steps < 0)
-    throw InputError("", "lagrangian_steps", fmt::format("is {}; it must be >= 0", o.lagrangian_steps));
 }
 
 /// The best order of exactly `targets` (sorted target ids) for a vessel, by Held–Karp.

@@ -41,13 +41,9 @@ double OrderResult::gap() const { return detail::relativeGap(cost, lower_bound);
 namespace {
 
 void validateOptions(const OrderOptions& o) {
-  if (o.exact_limit < 0 || o.exact_limit > kMaxExactTargets)
-    throw InputError("", "exact_limit", fmt::format("is {}; it must be in [0, {}]", o.exact_limit, kMaxExactTargets));
-  if (o.kicks < 0) throw InputError("", "kicks", fmt::format("is {}; it must be >= 0", o.kicks));
+  detail::validateBudget(o, kMaxExactTargets);
   if (o.three_opt_limit < 0)
     throw InputError("", "three_opt_limit", fmt::format("is {}; it must be >= 0", o.three_opt_limit));
-  if (o.lagrangian_steps < 0)
-    throw InputError("", "lagrangian_steps", fmt::format("is {}; it must be >= 0", o.lagrangian_steps));
 }
 
 void validateOrder(const std::vector<int>& order, int k) {

@@ -16,6 +16,14 @@ int OrderProblem::targets() const {
 
 namespace detail {
 
+void validateBudget(const SearchBudget& b, int max_exact) {
+  if (b.exact_limit < 0 || b.exact_limit > max_exact)
+    throw InputError("", "exact_limit", fmt::format("is {}; it must be in [0, {}]", b.exact_limit, max_exact));
+  if (b.kicks < 0) throw InputError("", "kicks", fmt::format("is {}; it must be >= 0", b.kicks));
+  if (b.lagrangian_steps < 0)
+    throw InputError("", "lagrangian_steps", fmt::format("is {}; it must be >= 0", b.lagrangian_steps));
+}
+
 void validateProblem(const OrderProblem& p, const std::string& key_prefix) {
   const std::string times_key = key_prefix + "times";
   const int n = static_cast<int>(p.times.size());

@@ -38,6 +38,8 @@ class CostMatrix {
 /// square of the size the end mode needs and free of NaN and negative entries, and the dwells
 /// are finite and >= 0.
 void validateProblem(const OrderProblem& p, const std::string& key_prefix = "");
+/// The budget's own checks: exact_limit in [0, max_exact], kicks and lagrangian_steps >= 0.
+void validateBudget(const SearchBudget& b, int max_exact);
 
 /// The path form above (the problem must be valid).
 CostMatrix pathMatrix(const OrderProblem& p);

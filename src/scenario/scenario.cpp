@@ -6,6 +6,16 @@
 
 namespace usvplan {
 
+void Scenario::setIslands(std::vector<Polygon> outlines, double inflation_scale) {
+  islands = ObstacleMap(std::move(outlines));
+  setInflation(inflation_scale);
+}
+
+void Scenario::setInflation(double inflation_scale) {
+  inflation = inflation_scale;
+  inflated_islands = islands.inflated(inflation_scale);
+}
+
 std::string Scenario::placementProblem(Vec2 p) const {
   if (!p.finite()) return "is not a finite position";
   const std::string where = fmt::format("({}, {})", p.x, p.y);

@@ -82,13 +82,9 @@ bool inAny(const std::vector<std::pair<double, double>>& intervals, double t) {
 
 }  // namespace
 
-ColregsThresholds judgeThresholds(const JudgeParams& p) {
-  ColregsThresholds t{};
 #define USVPLAN_FROM_JUDGE(field, planner, judge) t.field = p.judge;
-  USVPLAN_COLREGS_THRESHOLD_SOURCES(USVPLAN_FROM_JUDGE)
+USVPLAN_DEFINE_THRESHOLDS_FROM(judgeThresholds, JudgeParams, USVPLAN_FROM_JUDGE)
 #undef USVPLAN_FROM_JUDGE
-  return t;
-}
 
 ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double own_radius, double other_radius,
                                  const JudgeParams& params, const std::vector<std::pair<double, double>>& excused) {

@@ -81,8 +81,7 @@ Scenario withParameter(const Scenario& s, const std::string& key, double value) 
   }
   if (key == "inflation") {
     range(value >= 1.0, "must be >= 1");
-    out.inflation = value;
-    out.inflated_islands = out.islands.inflated(value);
+    out.setInflation(value);
     for (Vec2 p : {out.start.position, out.goal.position}) {
       const std::string why = out.placementProblem(p);
       if (!why.empty()) throw InputError("", "--param", key + " = " + std::to_string(value) + ": " + why);

@@ -73,6 +73,15 @@ struct ColregsThresholds {
   X(standon_act_range, colregs_standon_act_range, judge_standon_act_range)   \
   X(min_ship_speed, colregs_min_ship_speed, judge_min_ship_speed)
 
+/// Defines `ColregsThresholds function(const Params& p)` that reads one column of the table:
+/// the column macro is X(field, planner, judge) -> `t.field = p.<its column>;`.
+#define USVPLAN_DEFINE_THRESHOLDS_FROM(function, Params, column) \
+  ColregsThresholds function(const Params& p) {                   \
+    ColregsThresholds t{};                                        \
+    USVPLAN_COLREGS_THRESHOLD_SOURCES(column)                     \
+    return t;                                                     \
+  }
+
 /// The planner's thresholds, from its COLREGs parameters.
 ColregsThresholds colregsThresholds(const ColregsParams& params);
 

@@ -38,20 +38,14 @@ struct FleetProblem {
   FleetObjective objective = FleetObjective::Makespan;
 };
 
-struct FleetOptions {
-  /// The subset DP for k <= exact_limit: 3 vessels x 14 targets take ~40 ms (3^14 submask pairs
-  /// per vessel), and each target more triples that (3 x 16: ~0.3 s). At most
-  /// kMaxFleetExactTargets; 0 forces the heuristic (k <= 1 stays exact).
-  int exact_limit = 14;
-  /// Kicks of the iterated local search (1..k/3 random targets moved to other vessels, then
-  /// improved); they stop early when the search meets the bound.
-  int kicks = 300;
+struct FleetOptions : SearchBudget {
+  /// The subset DP for k <= exact_limit = 14: 3 vessels x 14 targets take ~40 ms (3^14 submask
+  /// pairs per vessel), and each target more triples that (3 x 16: ~0.3 s); at most
+  /// kMaxFleetExactTargets. A kick moves 1..k/3 random targets to other vessels, then improves.
+  FleetOptions() : SearchBudget{.exact_limit = 14, .kicks = 300} {}
   /// Routes of at most this many targets are costed and re-ordered by Held–Karp during the
   /// search (memoised per target set); longer ones by Or-opt / 2-opt / 3-opt.
   int route_exact_limit = 7;
-  /// Subgradient steps of the Lagrangian bound on the fleet graph.
-  int lagrangian_steps = 300;
-  std::uint64_t seed = 1;
 };
 constexpr int kMaxFleetExactTargets = 16;
 

@@ -63,21 +63,24 @@ enum class SolveMethod {
 const char* methodName(SolveMethod m);
 const char* statusName(SolveStatus s);
 
+/// What a solve that is exact up to a size and a search beyond it may spend; shared by one
+/// vessel's order (OrderOptions) and the fleet's allocation (FleetOptions), which set their own
+/// defaults.
+struct SearchBudget {
+  int exact_limit;  ///< exact for k <= this many targets (0 forces the search; k <= 1 stays exact)
+  int kicks;        ///< kicks of the iterated local search; they stop early when it meets the bound
+  int lagrangian_steps = 300;  ///< subgradient steps of the Lagrangian bound (0: the plain bound)
+  std::uint64_t seed = 1;      ///< seed of the local generator of the kicks (no global one is used)
+};
+
 /// Options with their defaults (docs/missions.md justifies them).
-struct OrderOptions {
-  /// Held–Karp for k <= exact_limit targets: 16 take ~25 ms and 9 MB (each target more slightly
-  /// more than doubles both: 18 take ~0.16 s and 42 MB). At most kMaxExactTargets; 0 forces the
-  /// heuristic (k = 0 and 1 still come out exact).
-  int exact_limit = 16;
-  /// Iterated local search: kicks (double-bridge segment exchanges) tried from the best order;
-  /// they stop early when the order meets the bound.
-  int kicks = 100;
+struct OrderOptions : SearchBudget {
+  /// Held–Karp for k <= exact_limit = 16 targets takes ~25 ms and 9 MB (each target more
+  /// slightly more than doubles both: 18 take ~0.16 s and 42 MB); at most kMaxExactTargets.
+  /// The kicks are double-bridge segment exchanges tried from the best order.
+  OrderOptions() : SearchBudget{.exact_limit = 16, .kicks = 100} {}
   /// The O(k^3) 3-opt segment-exchange pass runs only for k <= this (Or-opt and 2-opt always).
   int three_opt_limit = 150;
-  /// Subgradient steps of the Lagrangian arborescence bound (0: the plain arborescence).
-  int lagrangian_steps = 300;
-  /// Seed of the local generator that draws the kicks (no global generator is used).
-  std::uint64_t seed = 1;
 };
 constexpr int kMaxExactTargets = 20;  ///< Held–Karp at 20 targets: 0.8 s and 190 MB
 

@@ -91,6 +91,11 @@ struct Scenario {
   /// the first vessel's when the file leaves them out, and no fleet code reads them.
   std::vector<FleetVessel> fleet;
 
+  /// Sets the islands' real outlines and eq. 2's scale, and derives the inflated outlines from
+  /// them, so that the three never disagree (the loader, `sweep` and code-built scenes use it).
+  void setIslands(std::vector<Polygon> outlines, double inflation_scale);
+  /// Another eq. 2 scale for the same islands (the inflated outlines follow).
+  void setInflation(double inflation_scale);
   /// Copy with another start/goal (CLI --start/--goal); validated by the loader's rules.
   Scenario withStartGoal(std::optional<Vec2> start, std::optional<Vec2> goal) const;
   /// Why `p` cannot be a start or goal (outside `bounds`, inside an inflated island), or ""
