@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/local/dwa.hpp"
 #include "usvplan/sim/sim_params.hpp"
 #include "usvplan/vessel/model.hpp"
@@ -14,13 +15,24 @@
 namespace usvplan {
 namespace {
 
+/// One spiral eddy and two islands (inflated by eq. 2) about the own ship's line to the goal.
 Scenario benchScene() {
-  Scenario s;
-  s.name = "bench-dwa";
-  s.bounds = {{-500, -500}, {500, 500}};
-  s.current = std::make_shared<EddyField>(std::vector<Eddy>{{{80, -120}, {150, 150}, 20, EddyModel::Spiral}});
-  s.setIslands({{{50, 25}, {75, 25}, {75, 50}, {50, 50}}, {{30, -70}, {55, -70}, {55, -40}, {30, -40}}}, 1.3);
-  return s;
+  return loadScenarioFromString(R"(format: 1
+name: bench-dwa
+bounds: [[-500, -500], [500, 500]]
+start: {position: [0, 0], heading: 0.1}
+goal: {position: [400, 0]}
+vessel: {speed: 10, max_yaw_rate: 0.8, max_accel: 2, max_yaw_accel: 1.6, radius: 3}
+current:
+  eddies:
+    - {center: [80, -120], a: [150, 150], core_radius: 20}
+obstacles:
+  inflation: 1.3
+  static:
+    - polygon: [[50, 25], [75, 25], [75, 50], [50, 50]]
+    - polygon: [[30, -70], [55, -70], [55, -40], [30, -40]]
+)",
+                                ".", "bench-dwa");
 }
 
 /// n ships on a ring around the own ship, each heading past it (0.5 rad off) at 5 m/s.
