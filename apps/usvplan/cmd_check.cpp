@@ -177,6 +177,7 @@ json toJson(const Scenario& s, const Summary& sum) {
       {"vessel", {{"speed", s.vessel.speed}, {"model", s.vessel.model.enabled ? "3dof" : "kinematic"}, {"radius", s.vessel.radius}}},
       {"islands", s.islands.size()},
       {"inflation", s.inflation},
+      {"margin", s.margin},
       {"ships", ships},
       {"current", current},
       {"straight_line",
@@ -204,7 +205,11 @@ void printText(std::ostream& out, const Scenario& s, const Summary& sum) {
   out << fmt::format("goal      ({}, {}), tolerance {} m\n", s.goal.position.x, s.goal.position.y, s.goal.tolerance);
   out << fmt::format("vessel    {} m/s, {} model, hull radius {} m\n", s.vessel.speed,
                      s.vessel.model.enabled ? "3-DOF" : "kinematic", s.vessel.radius);
-  out << fmt::format("islands   {}, inflation {}\n", s.islands.size(), s.inflation);
+  out << fmt::format("islands   {}, inflation {}", s.islands.size(), s.inflation);
+  const auto [least, most] = std::minmax_element(s.island_margins.begin(), s.island_margins.end());
+  if (least != s.island_margins.end() && *most > 0.0)
+    out << (*least == *most ? fmt::format(", margin {} m", *most) : fmt::format(", margins {} to {} m", *least, *most));
+  out << "\n";
   if (sum.ships.empty()) out << "ships     none\n";
   for (std::size_t i = 0; i < sum.ships.size(); ++i) {
     const ShipSummary& sh = sum.ships[i];

@@ -435,6 +435,8 @@ struct Draft {
   // islands and ships, each with where it was given
   std::vector<Polygon> islands;
   std::vector<Where> island_where;
+  /// Per island: its coastline entry's own `margin`, or none (obstacles.margin applies).
+  std::vector<std::optional<double>> island_margin;
   std::vector<Where> ship_name_where;
   std::vector<Where> target_where;  ///< mission.targets[i] (or the GPX file's point)
   bool has_goal{false};
@@ -573,9 +575,17 @@ Polygon readPolygon(const Value& v) {
   return poly;
 }
 
+/// A safety margin in metres: finite, >= 0 and below 100 km (a larger one is a typo).
+double readMargin(const Value& v) {
+  const double m = v.nonNegative();
+  if (m > 1e5) v.fail("is more than 100 km; a safety margin is in metres");
+  return m;
+}
+
 void readObstacles(const Value& v, Draft& d) {
-  const MapReader m = v.map({"inflation", "static"});
+  const MapReader m = v.map({"inflation", "margin", "static"});
   if (auto x = m.get("inflation")) d.s.inflation = x->atLeast(1.0);
+  if (auto x = m.get("margin")) d.s.margin = readMargin(*x);
   if (auto list = m.get("static")) {
     for (const Value& item : list->items()) {
       const MapReader o = item.map({"polygon", "circle"});
@@ -583,12 +593,14 @@ void readObstacles(const Value& v, Draft& d) {
       if (auto poly = o.get("polygon")) {
         d.islands.push_back(readPolygon(*poly));
         d.island_where.push_back(poly->where());
+        d.island_margin.emplace_back();
       } else {
         const Value circle = *o.get("circle");
         const MapReader c = circle.map({"center", "radius"});
         const Vec2 center = c.need("center").point();
         d.islands.push_back(circlePolygon(center, c.need("radius").positive()));
         d.island_where.push_back(circle.where());
+        d.island_margin.emplace_back();
       }
     }
   }
@@ -913,7 +925,8 @@ void loadRealData(const RealDataKeys& keys, const Ctx& ctx, Draft& d) {
 
   if (keys.coastlines) {
     for (const Value& item : keys.coastlines->items()) {
-      const MapReader m = item.map({"file", "tolerance", "layer", "units", "fallback"});
+      const MapReader m = item.map({"file", "tolerance", "layer", "units", "fallback", "margin"});
+      const std::optional<double> margin = m.has("margin") ? std::optional<double>(readMargin(*m.get("margin"))) : std::nullopt;
       CoastlineOptions o;
       if (auto x = m.get("tolerance")) o.tolerance = x->nonNegative();
       if (auto x = m.get("layer")) o.layer = x->text();
@@ -930,6 +943,7 @@ void loadRealData(const RealDataKeys& keys, const Ctx& ctx, Draft& d) {
       for (std::size_t k = 0; k < c.land.size(); ++k) {
         d.islands.push_back(c.land[k]);
         d.island_where.push_back(Where{fmt::format("{} polygon {}", item.path(), k), item.where().line});
+        d.island_margin.push_back(margin);
       }
       d.s.notes.insert(d.s.notes.end(), c.notes.begin(), c.notes.end());
     }
@@ -1022,7 +1036,12 @@ void finishFleet(const Ctx& ctx, Draft& d) {
 Scenario finish(Draft& d, const Ctx& ctx) {
   Scenario& s = d.s;
   s.current = buildCurrent(d);
-  s.setIslands(d.islands, s.inflation);
+  std::vector<double> margins;
+  const bool any_margin = s.margin > 0.0 || std::any_of(d.island_margin.begin(), d.island_margin.end(),
+                                                        [](const auto& m) { return m && *m > 0.0; });
+  if (any_margin)
+    for (const auto& m : d.island_margin) margins.push_back(m.value_or(s.margin));
+  s.setIslands(d.islands, s.inflation, std::move(margins));
   if (d.has_start) checkPlacement(ctx, d, s.start.position, d.start_where);
   if (d.has_goal || s.fleet.empty()) checkPlacement(ctx, d, s.goal.position, d.goal_where);
   for (std::size_t i = 0; i < s.fleet.size(); ++i) {

@@ -151,6 +151,29 @@ Polygon inflatePolygon(const Polygon& poly, double scale) {
   return out;
 }
 
+Polygon offsetPolygon(const Polygon& poly, double margin, int points_per_circle) {
+  if (margin <= 0.0 || poly.size() < 3) return poly;
+  using BPolygon = bg::model::polygon<BPoint>;  // clockwise, closed: Boost's default
+  BPolygon in;
+  for (const Vec2& v : poly) in.outer().push_back(bp(v));
+  bg::correct(in);  // closes the ring and orients it as Boost expects
+  const double radius = margin / std::cos(kPi / points_per_circle);
+  bg::model::multi_polygon<BPolygon> out;
+  bg::buffer(in, out, bg::strategy::buffer::distance_symmetric<double>(radius),
+             bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_round(points_per_circle),
+             bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_circle(points_per_circle));
+  if (out.empty()) return poly;  // cannot happen for a valid polygon; keep the outline rather than none
+  // An outward offset of one polygon is one polygon; take the largest should Boost split it.
+  const auto largest = std::max_element(out.begin(), out.end(), [](const BPolygon& a, const BPolygon& b) {
+    return bg::area(a) < bg::area(b);
+  });
+  Polygon result;
+  const auto& ring = largest->outer();
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) result.push_back({ring[i].get<0>(), ring[i].get<1>()});
+  if (polygonArea(result) < 0.0) std::reverse(result.begin(), result.end());
+  return result;
+}
+
 Polygon circlePolygon(Vec2 center, double radius, int n) {
   Polygon out;
   const double r = radius / std::cos(kPi / n);  // circumscribed: the polygon contains the circle

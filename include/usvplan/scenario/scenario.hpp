@@ -66,8 +66,13 @@ struct Scenario {
   VesselSpec vessel;
   std::shared_ptr<const CurrentField> current;  ///< never null (a zero UniformField when absent)
   double inflation{1.0};
+  /// m, `obstacles.margin`: the safety margin of every island that does not set its own
+  /// (a true offset of its outline, after eq. 2's scale; docs/scenario-format.md).
+  double margin{0.0};
+  /// m, each island's margin (empty: none has one); a coastline entry's `margin` sets its polygons'.
+  std::vector<double> island_margins;
   ObstacleMap islands;           ///< real outlines: collisions
-  ObstacleMap inflated_islands;  ///< eq. 2 outlines: planning
+  ObstacleMap inflated_islands;  ///< planning outlines: eq. 2's scale, then the margin's offset
   ShipTraffic ships;
   /// The `sensing:` block; absent: the local planner sees every ship's true state.
   std::optional<SensingSpec> sensing;
@@ -91,9 +96,11 @@ struct Scenario {
   /// the first vessel's when the file leaves them out, and no fleet code reads them.
   std::vector<FleetVessel> fleet;
 
-  /// Sets the islands' real outlines and eq. 2's scale, and derives the inflated outlines from
-  /// them, so that the three never disagree (the loader, `sweep` and code-built scenes use it).
-  void setIslands(std::vector<Polygon> outlines, double inflation_scale);
+  /// Sets the islands' real outlines, eq. 2's scale and each island's margin (m; empty: none),
+  /// and derives the planning outlines from them, so that they never disagree (the loader,
+  /// `sweep` and code-built scenes use it). Planning outline = offsetPolygon(inflatePolygon(
+  /// outline, scale), margin): the scale about the centroid first, then the offset in metres.
+  void setIslands(std::vector<Polygon> outlines, double inflation_scale, std::vector<double> margins = {});
   /// Another eq. 2 scale for the same islands (the inflated outlines follow).
   void setInflation(double inflation_scale);
   /// Copy with another start/goal (CLI --start/--goal); validated by the loader's rules.
