@@ -398,6 +398,14 @@ TEST(NetcdfReader, RefusesAClassicHeaderCutShortBeforeNetcdfCSeesIt) {
   EXPECT_NE(why.find("oom-truncated-header-3gb.nc"), std::string::npos) << why;
 }
 
+TEST(NetcdfReader, RefusesAnEmptyTimeAxis) {
+  // Found by fuzz_netcdf in CI: an UNLIMITED time dimension holding no record; the reader took
+  // the first time of an empty axis (a null read).
+  const fs::path nc = fs::path(USVPLAN_SOURCE_DIR) / "tests/data/fuzz-regressions/netcdf/crash-empty-time-axis.nc";
+  const std::string why = refusal([&] { readNetcdfCurrent(nc, {}, LocalProjection(kOslo), kArea); });
+  EXPECT_NE(why.find("time: has no values (its dimension has length 0)"), std::string::npos) << why;
+}
+
 TEST(NetcdfReader, RefusesLatLonWithoutOriginAndGridsElsewhere) {
   const fs::path nc = ncgen(scratch(), "latlon", slurp(kData / "currents_latlon.cdl"));
   EXPECT_NE(refusal([&] { readNetcdfCurrent(nc, {}, std::nullopt, kArea); }).find("needs origin"), std::string::npos);

@@ -541,6 +541,8 @@ void readAxes(const NcFile& nc, Layout& L) {
   for (Axis& a : L.axes) {
     if (a.var < 0) continue;
     a.values = readAxis(nc, a.var);
+    // A dimension of length 0 (an empty unlimited time axis, say): nothing to read a current from.
+    if (a.values.empty()) nc.fail(a.name, "has no values (its dimension has length 0)");
     const std::string units = nc.textAttr(a.var, "units").value_or("");
     switch (a.kind) {
       case AxisKind::Lon:
