@@ -21,8 +21,27 @@ using Entry = std::pair<BBox, int>;
 // The R-tree (Boost.Geometry) finds candidate islands by bounding box; the exact predicates
 // below are hand-written orientation tests, several times faster than Boost's general
 // relate() machinery on these small polygons and exact about touching (which blocks).
+using Tree = bgi::rtree<Entry, bgi::quadratic<16>>;
+
+namespace {
+
+/// Polygons with at least this many vertices get an R-tree of their edges, so that a query
+/// costs about the edges near it rather than all of them (a full-resolution coastline has 1e5).
+/// Below it a plain loop over the edges is faster than the tree.
+constexpr std::size_t kEdgeIndexMin = 256;
+
+/// The edges of one large polygon: entry i is edge i, from vertex i - 1 (n - 1 for i = 0) to
+/// vertex i, the order of the plain loops below.
+struct EdgeIndex {
+  Tree tree;
+  double max_x;  ///< the polygon's largest x: where a ray to +x leaves it
+};
+
+}  // namespace
+
 struct ObstacleMap::Index {
-  bgi::rtree<Entry, bgi::quadratic<16>> tree;
+  Tree tree;                                       ///< each polygon's bounding box
+  std::vector<std::unique_ptr<EdgeIndex>> edges;   ///< per polygon; null below kEdgeIndexMin
 };
 
 namespace {
@@ -60,59 +79,52 @@ double segmentSegmentDistance(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
                    pointSegmentDistance(d, a, b)});
 }
 
-/// Point in polygon, boundary counted as inside (crossing number plus an on-edge test).
-bool coveredBy(const Polygon& poly, Vec2 p) {
-  bool in = false;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2 a = poly[j], b = poly[i];
-    if (orient(a, b, p) == 0.0 && onSegment(a, b, p)) return true;
-    if ((b.y > p.y) != (a.y > p.y)) {
-      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (p.x < x) in = !in;
-    }
-  }
-  return in;
-}
-
-bool segmentHitsPolygon(const Polygon& poly, Vec2 a, Vec2 b) {
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++)
-    if (segmentsIntersect(a, b, poly[j], poly[i])) return true;
-  return coveredBy(poly, a);  // wholly inside (neither end outside, no edge crossed)
-}
-
-struct OutlinePoint {
-  double distance;
-  Vec2 point;
-};
-OutlinePoint nearestOnOutline(const Polygon& poly, Vec2 p) {
-  OutlinePoint best{std::numeric_limits<double>::infinity(), {}};
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2 a = poly[j], ab = poly[i] - poly[j];
-    const double l2 = ab.squaredNorm();
-    double t = l2 > 0.0 ? (p - a).dot(ab) / l2 : 0.0;
-    t = std::clamp(t, 0.0, 1.0);
-    const Vec2 q = a + ab * t;
-    const double dd = distance(p, q);
-    if (dd < best.distance) best = {dd, q};
-  }
-  return best;
-}
-
-double segmentPolygonDistance(const Polygon& poly, Vec2 a, Vec2 b) {
-  if (segmentHitsPolygon(poly, a, b)) return 0.0;
-  double best = std::numeric_limits<double>::infinity();
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) best = std::min(best, segmentSegmentDistance(a, b, poly[j], poly[i]));
-  return best;
-}
-
 BBox segmentBox(Vec2 a, Vec2 b, double pad) {
   return BBox(BPoint(std::min(a.x, b.x) - pad, std::min(a.y, b.y) - pad),
               BPoint(std::max(a.x, b.x) + pad, std::max(a.y, b.y) + pad));
 }
+
+/// A pad for box queries that the exact tests decide: far above the rounding of coordinates of
+/// this size, far below any distance that matters (1e-9 relative).
+double roundingPad(Vec2 a, Vec2 b) { return 1e-9 * (1.0 + std::max({std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)})); }
+
+constexpr unsigned kFirstNearest = 16;
+
+/// Nearest-first over a tree's entries: `visit(entry)` until it returns false (settled) or
+/// every entry is seen. The tree is asked for k entries at a time, k growing 8-fold until the
+/// answer is settled: asking for all n at once makes Boost's incremental query visit and sort
+/// every box on each call, O(n log n) (with 1e5 islands each query took ~10 ms). `reset()`
+/// starts each pass afresh.
+template <class Geometry, class Reset, class Visit>
+void nearestFirst(const Tree& tree, const Geometry& g, Reset reset, Visit visit) {
+  const auto n = static_cast<unsigned>(tree.size());
+  if (n == 0) return;
+  for (unsigned k = std::min(n, kFirstNearest);; k = k > n / 8 ? n : 8 * k) {
+    reset();
+    unsigned seen = 0;
+    for (auto it = tree.qbegin(bgi::nearest(g, k)); it != tree.qend(); ++it, ++seen)
+      if (!visit(*it)) return;
+    if (seen < k || k == n) return;
+  }
+}
+
+/// Whether a box at `box` can still hold something nearer than `best` (a hair of slack: the box
+/// distance and an edge's own distance round differently).
+bool mayBeNearer(double box, double best) { return box <= best * (1.0 + 1e-12) + 1e-12; }
+
+std::unique_ptr<EdgeIndex> edgeIndexOf(const Polygon& poly) {
+  if (poly.size() < kEdgeIndexMin) return nullptr;
+  std::vector<Entry> entries;
+  entries.reserve(poly.size());
+  double max_x = poly.front().x;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i == 0 ? poly.size() - 1 : i - 1], b = poly[i];
+    entries.emplace_back(segmentBox(a, b, 0.0), static_cast<int>(i));
+    max_x = std::max(max_x, b.x);
+  }
+  return std::make_unique<EdgeIndex>(EdgeIndex{Tree(entries), max_x});
+}
+
 
 }  // namespace
 
@@ -199,12 +211,113 @@ bool selfIntersecting(const Polygon& poly) {
   return false;
 }
 
+/// One polygon with its edge index when it has one. Every query gives the same answer with and
+/// without the index, bit for bit: the index only skips edges that cannot change it.
+struct ObstacleMap::Outline {
+  const Polygon& poly;
+  const EdgeIndex* index;
+
+  Vec2 from(std::size_t i) const { return poly[i == 0 ? poly.size() - 1 : i - 1]; }
+
+  /// Calls f(i) for every edge i whose box meets `box` (every edge without an index).
+  template <class F>
+  bool anyEdge(const BBox& box, F f) const {
+    if (index == nullptr) {
+      for (std::size_t i = 0; i < poly.size(); ++i)
+        if (f(i)) return true;
+      return false;
+    }
+    for (auto it = index->tree.qbegin(bgi::intersects(box)); it != index->tree.qend(); ++it)
+      if (f(static_cast<std::size_t>(it->second))) return true;
+    return false;
+  }
+
+  /// Point in polygon, boundary counted as inside (crossing number plus an on-edge test). With
+  /// an index, only the edges that a ray from p to +x meets can cross it or hold p.
+  bool covers(Vec2 p) const {
+    bool in = false;
+    const double pad = roundingPad(p, p);
+    const BBox ray = index == nullptr ? BBox() : BBox(BPoint(p.x - pad, p.y), BPoint(std::max(p.x, index->max_x) + pad, p.y));
+    const bool on_edge = anyEdge(ray, [&](std::size_t i) {
+      const Vec2 a = from(i), b = poly[i];
+      if (orient(a, b, p) == 0.0 && onSegment(a, b, p)) return true;
+      if ((b.y > p.y) != (a.y > p.y)) {
+        const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+        if (p.x < x) in = !in;
+      }
+      return false;
+    });
+    return on_edge || in;
+  }
+
+  bool hitBy(Vec2 a, Vec2 b) const {
+    const bool crossed = anyEdge(segmentBox(a, b, roundingPad(a, b)),
+                                 [&](std::size_t i) { return segmentsIntersect(a, b, from(i), poly[i]); });
+    return crossed || covers(a);  // wholly inside (neither end outside, no edge crossed)
+  }
+
+  struct Point {
+    double distance;
+    Vec2 point;
+  };
+  /// The nearest outline point to p: the first edge (in edge order) at the least distance.
+  Point nearestTo(Vec2 p) const {
+    Point best{std::numeric_limits<double>::infinity(), {}};
+    std::size_t best_edge = 0;
+    auto consider = [&](std::size_t i) {
+      const Vec2 a = from(i), ab = poly[i] - a;
+      const double l2 = ab.squaredNorm();
+      double t = l2 > 0.0 ? (p - a).dot(ab) / l2 : 0.0;
+      t = std::clamp(t, 0.0, 1.0);
+      const Vec2 q = a + ab * t;
+      const double dd = distance(p, q);
+      if (dd < best.distance || (dd == best.distance && i < best_edge)) {
+        best = {dd, q};
+        best_edge = i;
+      }
+    };
+    if (index == nullptr) {
+      for (std::size_t i = 0; i < poly.size(); ++i) consider(i);
+      return best;
+    }
+    nearestFirst(
+        index->tree, bp(p), [&] { best = {std::numeric_limits<double>::infinity(), {}}; },
+        [&](const Entry& e) {
+          if (!mayBeNearer(bg::distance(bp(p), e.first), best.distance)) return false;
+          consider(static_cast<std::size_t>(e.second));
+          return true;
+        });
+    return best;
+  }
+
+  double distanceTo(Vec2 a, Vec2 b) const {
+    if (hitBy(a, b)) return 0.0;
+    double best = std::numeric_limits<double>::infinity();
+    if (index == nullptr) {
+      for (std::size_t i = 0; i < poly.size(); ++i) best = std::min(best, segmentSegmentDistance(a, b, from(i), poly[i]));
+      return best;
+    }
+    const BSegment seg(bp(a), bp(b));
+    nearestFirst(
+        index->tree, seg, [&] { best = std::numeric_limits<double>::infinity(); },
+        [&](const Entry& e) {
+          if (!mayBeNearer(bg::distance(seg, e.first), best)) return false;
+          const auto i = static_cast<std::size_t>(e.second);
+          best = std::min(best, segmentSegmentDistance(a, b, from(i), poly[i]));
+          return true;
+        });
+    return best;
+  }
+};
+
 ObstacleMap::ObstacleMap() : index_(std::make_unique<Index>()) {}
 ObstacleMap::ObstacleMap(std::vector<Polygon> polygons) : polygons_(std::move(polygons)), index_(std::make_unique<Index>()) {
   std::vector<Entry> entries;
   entries.reserve(polygons_.size());
   for (std::size_t i = 0; i < polygons_.size(); ++i) entries.emplace_back(boxOf(polygons_[i]), static_cast<int>(i));
-  index_->tree = bgi::rtree<Entry, bgi::quadratic<16>>(entries);  // bulk load (packing)
+  index_->tree = Tree(entries);  // bulk load (packing)
+  index_->edges.reserve(polygons_.size());
+  for (const Polygon& poly : polygons_) index_->edges.push_back(edgeIndexOf(poly));
 }
 ObstacleMap::~ObstacleMap() = default;
 ObstacleMap::ObstacleMap(const ObstacleMap& o) : ObstacleMap(o.polygons_) {}
@@ -215,85 +328,70 @@ ObstacleMap& ObstacleMap::operator=(const ObstacleMap& o) {
 ObstacleMap::ObstacleMap(ObstacleMap&&) noexcept = default;
 ObstacleMap& ObstacleMap::operator=(ObstacleMap&&) noexcept = default;
 
+ObstacleMap::Outline ObstacleMap::outline(int i) const {
+  const auto k = static_cast<std::size_t>(i);
+  return {polygons_[k], index_->edges[k].get()};
+}
+
 int ObstacleMap::containing(Vec2 p) const {
   for (auto it = index_->tree.qbegin(bgi::intersects(bp(p))); it != index_->tree.qend(); ++it)
-    if (coveredBy(polygons_[static_cast<std::size_t>(it->second)], p)) return it->second;
+    if (outline(it->second).covers(p)) return it->second;
   return -1;
 }
 
 bool ObstacleMap::segmentFree(Vec2 a, Vec2 b) const {
   for (auto it = index_->tree.qbegin(bgi::intersects(segmentBox(a, b, 0.0))); it != index_->tree.qend(); ++it)
-    if (segmentHitsPolygon(polygons_[static_cast<std::size_t>(it->second)], a, b)) return false;
+    if (outline(it->second).hitBy(a, b)) return false;
   return true;
 }
 
-// Nearest-first queries ask the R-tree for k boxes at a time, k growing 8-fold until the
-// answer is settled. Asking for all n boxes at once (k = n) makes Boost's incremental query
-// visit and sort every box on each call, O(n log n): with 1e5 islands each query took ~10 ms.
-namespace {
-constexpr unsigned kFirstNearest = 16;
-}
-
 NearestOutline ObstacleMap::nearest(Vec2 p) const {
+  // The answer is the minimum over every polygon whose box is within the best distance found,
+  // whatever order the boxes come in: the outline nearest to p (ties: the smaller index), or
+  // the smallest-index polygon that contains p.
   NearestOutline best{std::numeric_limits<double>::infinity(), {}, -1, false};
-  if (polygons_.empty()) return best;
-  const auto n = static_cast<unsigned>(polygons_.size());
-  for (unsigned k = std::min(n, kFirstNearest);; k = k > n / 8 ? n : 8 * k) {
-    // The answer is the minimum over every polygon whose box is within the best distance
-    // found, whatever order the boxes come in: the outline nearest to p (ties: the smaller
-    // index), or the smallest-index polygon that contains p.
-    best = {std::numeric_limits<double>::infinity(), {}, -1, false};
-    int inside = -1;
-    unsigned seen = 0;
-    bool settled = false;
-    for (auto it = index_->tree.qbegin(bgi::nearest(bp(p), k)); it != index_->tree.qend(); ++it, ++seen) {
-      const double box = bg::distance(bp(p), it->first);
-      if (inside >= 0 ? box > 0.0 : box > best.distance) {  // boxes come nearest first
-        settled = true;
-        break;
-      }
-      const Polygon& poly = polygons_[static_cast<std::size_t>(it->second)];
-      if (coveredBy(poly, p)) {
-        if (inside < 0 || it->second < inside) inside = it->second;
-        continue;
-      }
-      if (inside >= 0) continue;
-      const OutlinePoint q = nearestOnOutline(poly, p);
-      if (q.distance < best.distance || (q.distance == best.distance && it->second < best.index))
-        best = {q.distance, q.point, it->second, false};
-    }
-    if (settled || seen < k || k == n) {
-      if (inside >= 0)
-        return {0.0, nearestOnOutline(polygons_[static_cast<std::size_t>(inside)], p).point, inside, true};
-      return best;
-    }
-  }
+  int inside = -1;
+  nearestFirst(
+      index_->tree, bp(p),
+      [&] {
+        best = {std::numeric_limits<double>::infinity(), {}, -1, false};
+        inside = -1;
+      },
+      [&](const Entry& e) {
+        const double box = bg::distance(bp(p), e.first);
+        if (inside >= 0 ? box > 0.0 : box > best.distance) return false;  // boxes come nearest first
+        const Outline o = outline(e.second);
+        if (o.covers(p)) {
+          if (inside < 0 || e.second < inside) inside = e.second;
+          return true;
+        }
+        if (inside >= 0) return true;
+        const Outline::Point q = o.nearestTo(p);
+        if (q.distance < best.distance || (q.distance == best.distance && e.second < best.index))
+          best = {q.distance, q.point, e.second, false};
+        return true;
+      });
+  if (inside >= 0) return {0.0, outline(inside).nearestTo(p).point, inside, true};
+  return best;
 }
 
 double ObstacleMap::segmentClearance(Vec2 a, Vec2 b) const {
   double best = std::numeric_limits<double>::infinity();
-  if (polygons_.empty()) return best;
   const BSegment seg(bp(a), bp(b));
-  const auto n = static_cast<unsigned>(polygons_.size());
-  for (unsigned k = std::min(n, kFirstNearest);; k = k > n / 8 ? n : 8 * k) {
-    unsigned seen = 0;
-    bool settled = false;
-    for (auto it = index_->tree.qbegin(bgi::nearest(seg, k)); it != index_->tree.qend(); ++it, ++seen) {
-      if (bg::distance(seg, it->first) > best) {
-        settled = true;
-        break;
-      }
-      best = std::min(best, segmentPolygonDistance(polygons_[static_cast<std::size_t>(it->second)], a, b));
-      if (best == 0.0) return best;
-    }
-    if (settled || seen < k || k == n) return best;
-  }
+  nearestFirst(
+      index_->tree, seg, [] {},
+      [&](const Entry& e) {
+        if (bg::distance(seg, e.first) > best) return false;
+        best = std::min(best, outline(e.second).distanceTo(a, b));
+        return best > 0.0;
+      });
+  return best;
 }
 
 std::vector<int> ObstacleMap::within(Vec2 a, Vec2 b, double radius) const {
   std::vector<int> out;
   for (auto it = index_->tree.qbegin(bgi::intersects(segmentBox(a, b, radius))); it != index_->tree.qend(); ++it)
-    if (segmentPolygonDistance(polygons_[static_cast<std::size_t>(it->second)], a, b) <= radius) out.push_back(it->second);
+    if (outline(it->second).distanceTo(a, b) <= radius) out.push_back(it->second);
   std::sort(out.begin(), out.end());  // deterministic order, whatever the tree's
   return out;
 }

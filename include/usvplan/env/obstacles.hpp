@@ -70,6 +70,8 @@ class ObstacleMap {
 
  private:
   struct Index;
+  struct Outline;  ///< one polygon with its edge index (src/env/obstacles.cpp)
+  Outline outline(int i) const;
   std::vector<Polygon> polygons_;
   std::unique_ptr<Index> index_;
 };
