@@ -23,15 +23,13 @@
 
 #include "bench_main.hpp"
 #include "usvplan/core/rng.hpp"
+#include "usvplan/env/boost_polygon.hpp"
 #include "usvplan/env/obstacles.hpp"
 
 namespace usvplan {
 namespace {
 
 namespace bg = boost::geometry;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint, false>;  // counter-clockwise, closed
-using BSegment = bg::model::segment<BPoint>;
 
 constexpr double kRadius = 10000.0;  // m, the island's mean radius
 
@@ -63,12 +61,6 @@ std::vector<Polygon> archipelago(int n, std::uint64_t seed) {
   return islands;
 }
 
-BPolygon boostPolygon(const Polygon& p) {
-  BPolygon out;
-  for (const Vec2& v : p) out.outer().emplace_back(v.x, v.y);
-  bg::correct(out);
-  return out;
-}
 
 struct Queries {
   std::vector<std::pair<Vec2, Vec2>> legs;
@@ -122,8 +114,8 @@ int run(int argc, char** argv) {
   for (int n : {100, 316, 1000, 3162, 10000, 31623, 100000}) {
     const std::vector<Polygon> islands = archipelago(n, 1);
     const ObstacleMap map(islands);
-    std::vector<BPolygon> peer;
-    for (const Polygon& p : islands) peer.push_back(boostPolygon(p));
+    std::vector<BoostPolygon> peer;
+    for (const Polygon& p : islands) peer.push_back(toBoost(p));
     Row row{n, {}, {}, 0};
     std::vector<double> clear_ours(q.legs.size()), clear_peer(q.legs.size());
     std::vector<char> free_ours(q.legs.size()), free_peer(q.legs.size());
@@ -135,9 +127,9 @@ int run(int argc, char** argv) {
     });
     row.peer[0] = microsPerCall(m, [&] {
       for (std::size_t i = 0; i < q.legs.size(); ++i) {
-        const BSegment s({q.legs[i].first.x, q.legs[i].first.y}, {q.legs[i].second.x, q.legs[i].second.y});
+        const BoostSegment s({q.legs[i].first.x, q.legs[i].first.y}, {q.legs[i].second.x, q.legs[i].second.y});
         double best = 1e300;
-        for (const BPolygon& p : peer) best = std::min(best, bg::distance(s, p));
+        for (const BoostPolygon& p : peer) best = std::min(best, bg::distance(s, p));
         clear_peer[i] = best;
       }
     });
@@ -146,8 +138,8 @@ int run(int argc, char** argv) {
     });
     row.peer[1] = microsPerCall(m, [&] {
       for (std::size_t i = 0; i < q.legs.size(); ++i) {
-        const BSegment s({q.legs[i].first.x, q.legs[i].first.y}, {q.legs[i].second.x, q.legs[i].second.y});
-        free_peer[i] = std::none_of(peer.begin(), peer.end(), [&](const BPolygon& p) { return bg::intersects(s, p); });
+        const BoostSegment s({q.legs[i].first.x, q.legs[i].first.y}, {q.legs[i].second.x, q.legs[i].second.y});
+        free_peer[i] = std::none_of(peer.begin(), peer.end(), [&](const BoostPolygon& p) { return bg::intersects(s, p); });
       }
     });
     row.ours[2] = microsPerCall(m, [&] {
@@ -155,9 +147,9 @@ int run(int argc, char** argv) {
     });
     row.peer[2] = microsPerCall(m, [&] {
       for (std::size_t i = 0; i < q.points.size(); ++i) {
-        const BPoint p(q.points[i].x, q.points[i].y);
+        const BoostPoint p(q.points[i].x, q.points[i].y);
         double best = 1e300;
-        for (const BPolygon& poly : peer) best = std::min(best, bg::distance(p, poly));
+        for (const BoostPolygon& poly : peer) best = std::min(best, bg::distance(p, poly));
         near_peer[i] = best;
       }
     });
@@ -166,8 +158,8 @@ int run(int argc, char** argv) {
     });
     row.peer[3] = microsPerCall(m, [&] {
       for (std::size_t i = 0; i < q.points.size(); ++i) {
-        const BPoint p(q.points[i].x, q.points[i].y);
-        in_peer[i] = std::any_of(peer.begin(), peer.end(), [&](const BPolygon& poly) { return bg::covered_by(p, poly); });
+        const BoostPoint p(q.points[i].x, q.points[i].y);
+        in_peer[i] = std::any_of(peer.begin(), peer.end(), [&](const BoostPolygon& poly) { return bg::covered_by(p, poly); });
       }
     });
     for (std::size_t i = 0; i < q.legs.size(); ++i) {

@@ -11,15 +11,13 @@
 #include <boost/geometry/geometries/segment.hpp>
 
 #include "usvplan/core/rng.hpp"
+#include "usvplan/env/boost_polygon.hpp"
 #include "usvplan/env/obstacles.hpp"
 
 namespace usvplan {
 namespace {
 
 namespace bg = boost::geometry;
-using BPoint = bg::model::d2::point_xy<double>;
-using BPolygon = bg::model::polygon<BPoint, false>;
-using BSegment = bg::model::segment<BPoint>;
 
 Polygon jagged(int n, Rng& rng) {
   Polygon p;
@@ -31,20 +29,14 @@ Polygon jagged(int n, Rng& rng) {
   return p;
 }
 
-BPolygon boostOf(const Polygon& p) {
-  BPolygon out;
-  for (const Vec2& v : p) out.outer().emplace_back(v.x, v.y);
-  bg::correct(out);
-  return out;
-}
 
 TEST(ObstacleIndex, LargePolygonsAnswerAsAPlainScanWould) {
   Rng rng(3);
   std::vector<Polygon> polys{jagged(5000, rng)};
   for (int k = 0; k < 10; ++k) polys.push_back(circlePolygon(Vec2::polar(1600.0, kTwoPi * k / 10), 40.0, 300));
   const ObstacleMap map(polys);
-  std::vector<BPolygon> peer;
-  for (const Polygon& p : polys) peer.push_back(boostOf(p));
+  std::vector<BoostPolygon> peer;
+  for (const Polygon& p : polys) peer.push_back(toBoost(p));
   int inside = 0, blocked = 0;
   for (int i = 0; i < 3000; ++i) {
     // Half the queries within 60 m of the big shore, where the index has to be exact.
@@ -52,11 +44,11 @@ TEST(ObstacleIndex, LargePolygonsAnswerAsAPlainScanWould) {
     const Vec2 p = i % 2 == 0 ? Vec2{rng.uniform(-2000.0, 2000.0), rng.uniform(-2000.0, 2000.0)}
                               : polys[0][static_cast<std::size_t>(rng.below(5000))] + Vec2::polar(rng.uniform(0.0, 60.0), t);
     const Vec2 q = p + Vec2::polar(rng.uniform(1.0, 150.0), rng.uniform(0.0, kTwoPi));
-    const BPoint bp(p.x, p.y);
-    const BSegment bs({p.x, p.y}, {q.x, q.y});
+    const BoostPoint bp(p.x, p.y);
+    const BoostSegment bs({p.x, p.y}, {q.x, q.y});
     bool in = false, hit = false;
     double dp = 1e300, ds = 1e300;
-    for (const BPolygon& b : peer) {
+    for (const BoostPolygon& b : peer) {
       in = in || bg::covered_by(bp, b);
       hit = hit || bg::intersects(bs, b);
       dp = std::min(dp, bg::distance(bp, b));

@@ -1,5 +1,7 @@
 #include "usvplan/env/obstacles.hpp"
 
+#include "usvplan/env/boost_polygon.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -165,18 +167,15 @@ Polygon inflatePolygon(const Polygon& poly, double scale) {
 
 Polygon offsetPolygon(const Polygon& poly, double margin, int points_per_circle) {
   if (margin <= 0.0 || poly.size() < 3) return poly;
-  using BPolygon = bg::model::polygon<BPoint>;  // clockwise, closed: Boost's default
-  BPolygon in;
-  for (const Vec2& v : poly) in.outer().push_back(bp(v));
-  bg::correct(in);  // closes the ring and orients it as Boost expects
+  const BoostPolygon in = toBoost(poly);
   const double radius = margin / std::cos(kPi / points_per_circle);
-  bg::model::multi_polygon<BPolygon> out;
+  bg::model::multi_polygon<BoostPolygon> out;
   bg::buffer(in, out, bg::strategy::buffer::distance_symmetric<double>(radius),
              bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_round(points_per_circle),
              bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_circle(points_per_circle));
   if (out.empty()) return poly;  // cannot happen for a valid polygon; keep the outline rather than none
   // An outward offset of one polygon is one polygon; take the largest should Boost split it.
-  const auto largest = std::max_element(out.begin(), out.end(), [](const BPolygon& a, const BPolygon& b) {
+  const auto largest = std::max_element(out.begin(), out.end(), [](const BoostPolygon& a, const BoostPolygon& b) {
     return bg::area(a) < bg::area(b);
   });
   Polygon result;
