@@ -64,6 +64,11 @@ pkg_check_modules(NLOPT IMPORTED_TARGET nlopt)
 if(NOT NLOPT_FOUND)
   message(FATAL_ERROR "NLopt not found (pkg-config nlopt): `usvplan tune` needs it. On Debian: apt-get install libnlopt-dev (or run scripts/install-deps.sh)")
 endif()
+# Clipper (Debian libpolyclipping-dev): the safety margin's polygon offset (src/env/obstacles.cpp).
+pkg_check_modules(POLYCLIPPING IMPORTED_TARGET polyclipping)
+if(NOT POLYCLIPPING_FOUND)
+  message(FATAL_ERROR "Clipper not found (pkg-config polyclipping): the safety margin (obstacles.margin) needs it. On Debian: apt-get install libpolyclipping-dev (or run scripts/install-deps.sh)")
+endif()
 find_path(SHAPELIB_INCLUDE_DIR shapefil.h REQUIRED)
 find_library(SHAPELIB_LIBRARY shp REQUIRED)
 find_package(Threads REQUIRED)
@@ -172,7 +177,7 @@ target_include_directories(usvplan PUBLIC
 target_include_directories(usvplan SYSTEM PRIVATE ${SHAPELIB_INCLUDE_DIR})
 target_link_libraries(usvplan
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json fmt::fmt Threads::Threads
-  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ PkgConfig::NLOPT ${SHAPELIB_LIBRARY} pugixml::pugixml
+  PRIVATE yaml-cpp netCDF::netcdf PkgConfig::CAIRO PkgConfig::PROJ PkgConfig::NLOPT PkgConfig::POLYCLIPPING ${SHAPELIB_LIBRARY} pugixml::pugixml
           $<BUILD_INTERFACE:usvplan_options>)
 
 if(USVPLAN_WITH_OMPL)

@@ -27,6 +27,8 @@ BUILD_PACKAGES=(
   libcairo2-dev
   # derivative-free optimisers of `usvplan tune`
   libnlopt-dev
+  # polygon offsetting: the safety margin in metres (obstacles.margin, Clipper)
+  libpolyclipping-dev
   # real data: NetCDF currents, Shapefiles, projections
   libnetcdf-dev libshp-dev libproj-dev proj-data
   # S-57 charts through GDAL/OGR (USVPLAN_WITH_GDAL=AUTO uses it when present). In the build

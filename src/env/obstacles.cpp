@@ -1,7 +1,5 @@
 #include "usvplan/env/obstacles.hpp"
 
-#include "usvplan/env/boost_polygon.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +9,7 @@
 #include <boost/geometry/geometries/point.hpp>
 #include <boost/geometry/geometries/segment.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#include <clipper.hpp>
 
 namespace usvplan {
 namespace bg = boost::geometry;
@@ -165,22 +164,35 @@ Polygon inflatePolygon(const Polygon& poly, double scale) {
   return out;
 }
 
-Polygon offsetPolygon(const Polygon& poly, double margin, int points_per_circle) {
+Polygon offsetPolygon(const Polygon& poly, double margin) {
   if (margin <= 0.0 || poly.size() < 3) return poly;
-  const BoostPolygon in = toBoost(poly);
-  const double radius = margin / std::cos(kPi / points_per_circle);
-  bg::model::multi_polygon<BoostPolygon> out;
-  bg::buffer(in, out, bg::strategy::buffer::distance_symmetric<double>(radius),
-             bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_round(points_per_circle),
-             bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_circle(points_per_circle));
-  if (out.empty()) return poly;  // cannot happen for a valid polygon; keep the outline rather than none
-  // An outward offset of one polygon is one polygon; take the largest should Boost split it.
-  const auto largest = std::max_element(out.begin(), out.end(), [](const BoostPolygon& a, const BoostPolygon& b) {
-    return bg::area(a) < bg::area(b);
-  });
+  // Clipper works on integers: millimetres. Its round corners are chords of arcs of radius
+  // delta that stray at most ArcTolerance inside the arc; delta is raised by that and by the
+  // rounding to millimetres (<= 0.71 mm a vertex) so that every point keeps the margin.
+  constexpr double kUnitsPerMetre = 1000.0;
+  const double arc_tolerance = std::max(1.0, 0.002 * margin * kUnitsPerMetre);
+  ClipperLib::Path in;
+  in.reserve(poly.size());
+  for (const Vec2& v : poly)
+    in.emplace_back(static_cast<ClipperLib::cInt>(std::llround(v.x * kUnitsPerMetre)),
+                    static_cast<ClipperLib::cInt>(std::llround(v.y * kUnitsPerMetre)));
+  if (!ClipperLib::Orientation(in)) std::reverse(in.begin(), in.end());  // an outer ring: grows outwards
+  ClipperLib::ClipperOffset offset;
+  offset.ArcTolerance = arc_tolerance;
+  offset.AddPath(in, ClipperLib::jtRound, ClipperLib::etClosedPolygon);
+  ClipperLib::Paths out;
+  offset.Execute(out, margin * kUnitsPerMetre + arc_tolerance + 2.0);
+  // The outer ring is the one of largest (positive) area; the others are holes: water that the
+  // offset encloses, which becomes land.
+  const ClipperLib::Path* outer = nullptr;
+  double largest = 0.0;
+  for (const ClipperLib::Path& path : out)
+    if (const double a = ClipperLib::Area(path); a > largest) largest = a, outer = &path;
+  if (outer == nullptr) return poly;  // cannot happen for a polygon with area; keep the outline rather than none
   Polygon result;
-  const auto& ring = largest->outer();
-  for (std::size_t i = 0; i + 1 < ring.size(); ++i) result.push_back({ring[i].get<0>(), ring[i].get<1>()});
+  result.reserve(outer->size());
+  for (const ClipperLib::IntPoint& q : *outer)
+    result.push_back({static_cast<double>(q.X) / kUnitsPerMetre, static_cast<double>(q.Y) / kUnitsPerMetre});
   if (polygonArea(result) < 0.0) std::reverse(result.begin(), result.end());
   return result;
 }

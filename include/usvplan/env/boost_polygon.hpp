@@ -1,6 +1,6 @@
 #pragma once
-// Our polygons as Boost.Geometry's: for the safety margin's offset (env/obstacles.cpp) and for
-// checking our own obstacle queries against Boost's algorithms (tests, bench).
+// Our polygons as Boost.Geometry's: for checking our own obstacle queries against Boost's
+// algorithms (tests/test_obstacle_index.cpp, bench/bench_obstacle_scaling.cpp).
 #include <boost/geometry/algorithms/correct.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>

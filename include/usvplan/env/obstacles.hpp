@@ -18,13 +18,13 @@ Vec2 polygonCentroid(const Polygon& poly);
 double polygonArea(const Polygon& poly);  ///< signed: > 0 counter-clockwise
 /// Eq. 2: every vertex scaled by `scale` = (1 + E) about the area centroid.
 Polygon inflatePolygon(const Polygon& poly, double scale);
-/// A safety margin in metres: the outline pushed out by `margin`, a true offset (Boost.Geometry's
-/// buffer) with round corners. Every point of the result is at least `margin` from `poly`: the
-/// corner arcs are drawn with `points_per_circle` vertices a full turn, and their radius is
-/// raised by 1/cos(pi/points_per_circle) so that the chords keep the margin too (at 32, 0.5% more
-/// than `margin` at the arcs' vertices). margin == 0 returns `poly` unchanged. The result is
-/// counter-clockwise; a bay that the margin closes off becomes land (the hole is dropped).
-Polygon offsetPolygon(const Polygon& poly, double margin, int points_per_circle = 32);
+/// A safety margin in metres: the outline pushed out by `margin`, a true offset (Clipper's
+/// ClipperOffset, in millimetres) with round corners. Every point of the result is at least
+/// `margin` from `poly`: the corner arcs' chords stray at most 0.2% of the margin inside the
+/// arc, and the offset is raised by that and by the rounding to millimetres. margin == 0
+/// returns `poly` unchanged. The result is counter-clockwise; a bay that the margin closes off
+/// becomes land (the hole is dropped).
+Polygon offsetPolygon(const Polygon& poly, double margin);
 /// A circle as a circumscribed regular polygon (contains the circle), `n` vertices.
 Polygon circlePolygon(Vec2 center, double radius, int n = 72);
 /// True when the polygon's edges cross one another (non-adjacent edges intersect).
