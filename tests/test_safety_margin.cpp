@@ -43,7 +43,7 @@ TEST(OffsetPolygon, EveryPointOfTheOffsetKeepsTheMarginAndNoMore) {
   const Polygon off = offsetPolygon(real, 50.0);
   const auto [lo, hi] = distanceRange(off, real, 0.5);
   EXPECT_GE(lo, 50.0 - 1e-9);  // the corner chords too, thanks to the raised offset
-  EXPECT_LE(hi, 50.0 * 1.002 + 0.003);
+  EXPECT_LE(hi, 50.0 * 1.003 + 0.003);
   // Area of the true offset: the square, four 100 x 50 sides and a disc of radius 50 at the corners.
   const double exact = 100.0 * 100.0 + 4 * 100.0 * 50.0 + kPi * 50.0 * 50.0;
   EXPECT_NEAR(polygonArea(off), exact, 0.01 * exact);

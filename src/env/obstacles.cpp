@@ -167,10 +167,11 @@ Polygon inflatePolygon(const Polygon& poly, double scale) {
 Polygon offsetPolygon(const Polygon& poly, double margin) {
   if (margin <= 0.0 || poly.size() < 3) return poly;
   // Clipper works on integers: millimetres. Its round corners are chords of arcs of radius
-  // delta that stray at most ArcTolerance inside the arc; delta is raised by that and by the
+  // delta; measured, they stray up to about twice ArcTolerance inside the arc (the unit test
+  // checks the margin along every edge). delta is raised by three ArcTolerances and by the
   // rounding to millimetres (<= 0.71 mm a vertex) so that every point keeps the margin.
   constexpr double kUnitsPerMetre = 1000.0;
-  const double arc_tolerance = std::max(1.0, 0.002 * margin * kUnitsPerMetre);
+  const double arc_tolerance = std::max(1.0, 0.001 * margin * kUnitsPerMetre);
   ClipperLib::Path in;
   in.reserve(poly.size());
   for (const Vec2& v : poly)
@@ -181,7 +182,7 @@ Polygon offsetPolygon(const Polygon& poly, double margin) {
   offset.ArcTolerance = arc_tolerance;
   offset.AddPath(in, ClipperLib::jtRound, ClipperLib::etClosedPolygon);
   ClipperLib::Paths out;
-  offset.Execute(out, margin * kUnitsPerMetre + arc_tolerance + 2.0);
+  offset.Execute(out, margin * kUnitsPerMetre + 3.0 * arc_tolerance + 2.0);
   // The outer ring is the one of largest (positive) area; the others are holes: water that the
   // offset encloses, which becomes land.
   const ClipperLib::Path* outer = nullptr;

@@ -20,8 +20,8 @@ double polygonArea(const Polygon& poly);  ///< signed: > 0 counter-clockwise
 Polygon inflatePolygon(const Polygon& poly, double scale);
 /// A safety margin in metres: the outline pushed out by `margin`, a true offset (Clipper's
 /// ClipperOffset, in millimetres) with round corners. Every point of the result is at least
-/// `margin` from `poly`: the corner arcs' chords stray at most 0.2% of the margin inside the
-/// arc, and the offset is raised by that and by the rounding to millimetres. margin == 0
+/// `margin` from `poly` and at most 0.3% + 3 mm farther: the corner arcs' chords stray a little
+/// inside the arc, and the offset is raised by more than that and by the rounding to millimetres. margin == 0
 /// returns `poly` unchanged. The result is counter-clockwise; a bay that the margin closes off
 /// becomes land (the hole is dropped).
 Polygon offsetPolygon(const Polygon& poly, double margin);
