@@ -816,10 +816,20 @@ void LegendWriter::colourBar(const std::string& title, double max, Rgba (*map)(d
   y_ += h + 6 + size_ * 0.9;
 }
 
-void LegendWriter::mapKey(const CurrentSummary& current, double goal_tolerance, double current_time) {
+std::string planningOutlineLabel(double inflation, const std::vector<double>& margins) {
+  const auto [least, most] = std::minmax_element(margins.begin(), margins.end());
+  if (least == margins.end() || *most <= 0.0) return "inflated outline (eq. 2), planners keep out";
+  // Short enough for the legend's column.
+  const std::string margin = *least == *most ? fmt::format("{} m margin", formatNumber(*most, 0))
+                                             : fmt::format("{}–{} m margins", formatNumber(*least, 0), formatNumber(*most, 0));
+  return fmt::format("{} + {}, planners keep out", inflation == 1.0 ? "outline" : "eq. 2", margin);
+}
+
+void LegendWriter::mapKey(const CurrentSummary& current, double goal_tolerance, double current_time,
+                          const std::string& outline_label) {
   heading("Map");
   swatchEntry(palette::kIslandFill, Stroke{palette::kIslandEdge, 1.2}, "island");
-  lineEntry(Stroke{palette::kInflated, 1.4, {7, 5}}, "inflated outline (eq. 2), planners keep out");
+  lineEntry(Stroke{palette::kInflated, 1.4, {7, 5}}, outline_label);
   markerEntry("start (pointing along the heading)", [](Canvas& c, Vec2 p) { drawStartMarkerPx(c, p, 0.0); });
   markerEntry(fmt::format("goal, tolerance circle {} m", formatNumber(goal_tolerance, 1)),
               [](Canvas& c, Vec2 p) { drawGoalMarkerPx(c, p); });

@@ -98,7 +98,7 @@ void drawPlan(Canvas& canvas, const Scenario& s, const FleetPlan& plan) {
   legend.text("start, goal and targets in the vessel's colour,", true);
   legend.text("targets numbered in its order", true);
   legend.gap(8);
-  legend.mapKey(current, s.goal.tolerance, opt.current_time);
+  legend.mapKey(current, s.goal.tolerance, opt.current_time, planningOutlineLabel(s.inflation, s.island_margins));
   canvas.endLayer();
 }
 
@@ -234,7 +234,7 @@ void drawRun(Canvas& canvas, const Scenario& s, const FleetSimResult& r) {
                       true);
   }
   legend.gap(8);
-  legend.mapKey(current, s.goal.tolerance, opt.current_time);
+  legend.mapKey(current, s.goal.tolerance, opt.current_time, planningOutlineLabel(s.inflation, s.island_margins));
   canvas.endLayer();
 }
 

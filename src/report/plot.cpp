@@ -110,7 +110,7 @@ void drawPlans(Canvas& canvas, const Scenario& s, const std::vector<PlanResult>&
   }
   if (any_tree) legend.lineEntry(Stroke{{0.3, 0.3, 0.35, 0.5}, 1.0}, "search trees (faint, in the planner's colour)");
   legend.gap(8);
-  legend.mapKey(current, s.goal.tolerance, opt.current_time);
+  legend.mapKey(current, s.goal.tolerance, opt.current_time, planningOutlineLabel(s.inflation, s.island_margins));
   canvas.endLayer();
 }
 

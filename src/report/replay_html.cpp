@@ -124,6 +124,7 @@ json mapData(const Scenario& s, double duration) {
   for (const auto& p : s.islands.polygons()) d["islands"].push_back(polyline(p));
   d["inflated"] = json::array();
   for (const auto& p : s.inflated_islands.polygons()) d["inflated"].push_back(polyline(p));
+  d["inflated_label"] = planningOutlineLabel(s.inflation, s.island_margins);
   d["start"] = {{"position", point(s.start.position)}, {"heading", num(s.start.heading, 4)}};
   d["goal"] = {{"position", point(s.goal.position)}, {"tolerance", num(s.goal.tolerance, 2)}};
   return d;

@@ -420,7 +420,7 @@ inline constexpr const char* kReplayTail = R"usvplan(</script>
     item('border-top: 2px dashed rgba(13,38,140,0.7)', 'global path (fainter: replans)');
     item('border-top: 2px dashed #000', 'closest point of approach');
     item('height: 12px; background: ' + D.palette.island + '; border: 1px solid #594729', 'island');
-    item('border-top: 2px dashed #594729', 'inflated outline (eq. 2)');
+    item('border-top: 2px dashed #594729', D.inflated_label || 'inflated outline (eq. 2)');
     item('height: 12px; border: 2px dashed #d91a1a; border-radius: 50%; width: 12px; margin: 0 11px', 'goal tolerance');
     const bars = document.getElementById('bars');
     const bar = (title, stops, max, alpha) => {

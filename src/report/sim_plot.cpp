@@ -255,7 +255,7 @@ void drawRun(Canvas& canvas, const Scenario& s, const SimResult& r) {
                   true);
   }
   legend.gap(8);
-  legend.mapKey(current, s.goal.tolerance, opt.current_time);
+  legend.mapKey(current, s.goal.tolerance, opt.current_time, planningOutlineLabel(s.inflation, s.island_margins));
   canvas.endLayer();
 }
 

@@ -229,7 +229,8 @@ class LegendWriter {
   void text(const std::string& text, bool small = false);
   /// The map's key: islands, inflated outlines, start, goal, and the current's colour bar
   /// (or "calm water" when no current was drawn).
-  void mapKey(const CurrentSummary& current, double goal_tolerance, double current_time);
+  /// The map's key; `outline_label` names the dashed planning outline (planningOutlineLabel).
+  void mapKey(const CurrentSummary& current, double goal_tolerance, double current_time, const std::string& outline_label);
   void gap(double px);
 
  private:
@@ -237,6 +238,10 @@ class LegendWriter {
   double x_, y_, w_;
   double size_;
 };
+
+/// The legend's name for the planning outline: eq. 2's as always, or with the safety margin
+/// (`Scenario::island_margins`, empty or all 0 without one).
+std::string planningOutlineLabel(double inflation, const std::vector<double>& margins);
 
 /// The current's colour-map opacity over white (the colour bar uses the same).
 inline constexpr double kCurrentAlpha = 0.55;
