@@ -406,6 +406,14 @@ TEST(NetcdfReader, RefusesAnEmptyTimeAxis) {
   EXPECT_NE(why.find("time: has no values (its dimension has length 0)"), std::string::npos) << why;
 }
 
+TEST(NetcdfReader, RefusesAnAxisThatOverflowsInMetres) {
+  // Found by fuzz_netcdf in CI: y = 3.8e305 km is infinite in metres; the grid's own check threw
+  // std::invalid_argument out of the reader.
+  const fs::path nc = fs::path(USVPLAN_SOURCE_DIR) / "tests/data/fuzz-regressions/netcdf/crash-axes-not-increasing.nc";
+  const std::string why = refusal([&] { readNetcdfCurrent(nc, {}, std::nullopt, kArea); });
+  EXPECT_NE(why.find("y: value [2] is not finite"), std::string::npos) << why;
+}
+
 TEST(NetcdfReader, RefusesLatLonWithoutOriginAndGridsElsewhere) {
   const fs::path nc = ncgen(scratch(), "latlon", slurp(kData / "currents_latlon.cdl"));
   EXPECT_NE(refusal([&] { readNetcdfCurrent(nc, {}, std::nullopt, kArea); }).find("needs origin"), std::string::npos);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 
 #include <fmt/format.h>
@@ -584,6 +585,10 @@ void readAxes(const NcFile& nc, Layout& L) {
       }
       default: break;
     }
+    // A value beyond double's range once in metres (3.8e305 km, found by fuzz_netcdf) or a NaN.
+    for (std::size_t k = 0; k < a.values.size(); ++k)
+      if (!std::isfinite(a.values[k]))
+        nc.fail(a.name, fmt::format("value [{}] is not finite (in metres or seconds)", k));
     checkMonotonic(nc, a);
   }
 }
@@ -831,7 +836,11 @@ NetcdfCurrent readNetcdfCurrent(const std::filesystem::path& file, const NetcdfC
                                                                                             : "inside the scenario's bounds"));
   out.notes.push_back(fmt::format("current: read {}x{} nodes around the bounds, {} of {} values land (fill)", wx.count,
                                   wy.count, total_land, n));
-  out.field = std::make_shared<GridCurrentField>(std::move(g), std::move(frame));
+  try {
+    out.field = std::make_shared<GridCurrentField>(std::move(g), std::move(frame));
+  } catch (const std::invalid_argument& e) {  // a grid the checks above let through: refused, not a crash
+    nc.fail(uname, fmt::format("cannot be used as a current grid: {}", e.what()));
+  }
   return out;
 }
 
