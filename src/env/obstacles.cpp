@@ -231,15 +231,16 @@ struct ObstacleMap::Outline {
 
   Vec2 from(std::size_t i) const { return poly[i == 0 ? poly.size() - 1 : i - 1]; }
 
-  /// Calls f(i) for every edge i whose box meets `box` (every edge without an index).
-  template <class F>
-  bool anyEdge(const BBox& box, F f) const {
+  /// Calls f(i) for every edge i whose box meets `box()` (every edge without an index: the box
+  /// is then not even made, since small polygons are the planners' hot path).
+  template <class MakeBox, class F>
+  bool anyEdge(MakeBox box, F f) const {
     if (index == nullptr) {
       for (std::size_t i = 0; i < poly.size(); ++i)
         if (f(i)) return true;
       return false;
     }
-    for (auto it = index->tree.qbegin(bgi::intersects(box)); it != index->tree.qend(); ++it)
+    for (auto it = index->tree.qbegin(bgi::intersects(box())); it != index->tree.qend(); ++it)
       if (f(static_cast<std::size_t>(it->second))) return true;
     return false;
   }
@@ -248,8 +249,10 @@ struct ObstacleMap::Outline {
   /// an index, only the edges that a ray from p to +x meets can cross it or hold p.
   bool covers(Vec2 p) const {
     bool in = false;
-    const double pad = roundingPad(p, p);
-    const BBox ray = index == nullptr ? BBox() : BBox(BPoint(p.x - pad, p.y), BPoint(std::max(p.x, index->max_x) + pad, p.y));
+    const auto ray = [&] {
+      const double pad = roundingPad(p, p);
+      return BBox(BPoint(p.x - pad, p.y), BPoint(std::max(p.x, index->max_x) + pad, p.y));
+    };
     const bool on_edge = anyEdge(ray, [&](std::size_t i) {
       const Vec2 a = from(i), b = poly[i];
       if (orient(a, b, p) == 0.0 && onSegment(a, b, p)) return true;
@@ -263,7 +266,7 @@ struct ObstacleMap::Outline {
   }
 
   bool hitBy(Vec2 a, Vec2 b) const {
-    const bool crossed = anyEdge(segmentBox(a, b, roundingPad(a, b)),
+    const bool crossed = anyEdge([&] { return segmentBox(a, b, roundingPad(a, b)); },
                                  [&](std::size_t i) { return segmentsIntersect(a, b, from(i), poly[i]); });
     return crossed || covers(a);  // wholly inside (neither end outside, no edge crossed)
   }
