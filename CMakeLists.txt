@@ -40,6 +40,10 @@ set_property(CACHE USVPLAN_WITH_GDAL PROPERTY STRINGS AUTO ON OFF)
 # libgps (Debian libgps-dev, gpsd's client library) connects `usvplan live` to gpsd
 # (src/live/gpsd_*.cpp). AUTO: use it when pkg-config finds it; ON: required; OFF: never (the
 # gpsd client and its tests are left out; the NMEA, AIVDM, UDP and plausibility code stays).
+# GMT (Debian libgmt-dev) reads GSHHG coastlines (coastlines: [{gshhg: full}], src/data/gshhg_coastline.cpp).
+set(USVPLAN_WITH_GMT AUTO CACHE STRING "Read GSHHG coastlines through GMT: AUTO (if found), ON (required) or OFF")
+set_property(CACHE USVPLAN_WITH_GMT PROPERTY STRINGS AUTO ON OFF)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 set(USVPLAN_WITH_GPSD AUTO CACHE STRING "Connect to gpsd with libgps: AUTO (if found), ON (required) or OFF")
 set_property(CACHE USVPLAN_WITH_GPSD PROPERTY STRINGS AUTO ON OFF)
 
@@ -113,6 +117,15 @@ else()
   message(STATUS "gpsd client: without libgps (USVPLAN_WITH_GPSD=${USVPLAN_WITH_GPSD}; Debian package libgps-dev)")
 endif()
 
+usvplan_optional_dependency(USVPLAN_WITH_GMT USVPLAN_HAVE_GMT GMT_FOUND
+  "GMT was not found (gmt/gmt.h, libgmt). On Debian: apt-get install libgmt-dev (or run scripts/install-deps.sh)"
+  find_package GMT)
+if(USVPLAN_HAVE_GMT)
+  message(STATUS "GSHHG coastlines: with GMT ${GMT_VERSION}")
+else()
+  message(STATUS "GSHHG coastlines: without GMT (USVPLAN_WITH_GMT=${USVPLAN_WITH_GMT}; Debian package libgmt-dev)")
+endif()
+
 # Warnings and sanitizers apply to our own targets only.
 add_library(usvplan_options INTERFACE)
 target_compile_options(usvplan_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -150,6 +163,7 @@ function(usvplan_sources_need condition sources regex)
 endfunction()
 usvplan_sources_need(USVPLAN_WITH_OMPL USVPLAN_SOURCES ".*/src/global/ompl_.*\\.cpp$")
 usvplan_sources_need(USVPLAN_HAVE_GDAL USVPLAN_SOURCES ".*/src/data/ogr_.*\\.cpp$")
+usvplan_sources_need(USVPLAN_HAVE_GMT USVPLAN_SOURCES ".*/src/data/gshhg_.*\\.cpp$")
 usvplan_sources_need(USVPLAN_HAVE_GPSD USVPLAN_SOURCES ".*/src/live/gpsd_.*\\.cpp$")
 # A shared library (libusvplan.so.MAJOR.MINOR while the major version is 0: every 0.x release may
 # change the ABI), so that its private dependencies (yaml-cpp, netCDF, cairo, PROJ, NLopt,
@@ -191,6 +205,11 @@ endif()
 if(USVPLAN_HAVE_GDAL)
   target_link_libraries(usvplan PRIVATE GDAL::GDAL)
   target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_GDAL=1)
+endif()
+
+if(USVPLAN_HAVE_GMT)
+  target_link_libraries(usvplan PRIVATE GMT::GMT)
+  target_compile_definitions(usvplan PUBLIC USVPLAN_HAVE_GMT=1)
 endif()
 
 if(USVPLAN_HAVE_GPSD)

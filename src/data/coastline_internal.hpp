@@ -19,14 +19,21 @@ using Ring = std::vector<Vec2>;  // not closed
 /// A land outline as read, in the file's coordinates; `where` names it in messages.
 struct SourcePolygon {
   Ring outer;
-  std::size_t holes{0};
+  std::size_t holes{0};  ///< holes the file gave with it, dropped (the land around them is solid)
   std::string where;
+  /// GSHHG's nesting level: 1 land, 2 a lake in it, 3 an island in the lake, 4 a pond on that
+  /// island. Odd levels are land, even levels water taken out of the land around them
+  /// (landWithLakes, after the common clip, projection and simplification). Files give level 1.
+  int level{1};
 };
 
 /// A longitude/latitude box (degrees).
 struct GeoBox {
   double lo_lon{0}, lo_lat{0}, hi_lon{0}, hi_lat{0};
 };
+
+/// The Debian package that holds GSHHG at resolution `letter` (f, h, i, l, c).
+std::string gshhgPackage(char letter);
 
 struct Reading {
   std::string file;  // as given, for messages
@@ -45,6 +52,13 @@ double signedArea(const Ring& r);
 /// Drops the closing point and repeated consecutive points; refuses fewer than 3 distinct
 /// points or non-finite coordinates.
 Ring cleanRing(const Reading& rd, const std::string& where, std::vector<Vec2> pts);
+
+/// Reads the GSHHG shorelines of `window` through GMT (gshhg_coastline.cpp; only in a build
+/// with GMT, USVPLAN_HAVE_GMT) into `rd` as rings by level, in longitude/latitude.
+void readGshhg(Reading& rd, const GshhgRequest& request, const GeoBox& window);
+
+/// "GMT 6.4.0"; only in a build with GMT.
+std::string gshhgVersion();
 
 /// Reads the polygons of `layer` (empty: LNDARE) of an S-57 cell with GDAL/OGR into `rd`
 /// (longitude/latitude). Only in a build with GDAL (USVPLAN_HAVE_GDAL).

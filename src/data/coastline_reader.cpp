@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "coastline_internal.hpp"
+#include "usvplan/data/shore_rings.hpp"
 #include "usvplan/core/error.hpp"
 
 namespace usvplan {
@@ -54,6 +55,27 @@ bool isS57(const std::filesystem::path&) { return false; }
 #ifndef USVPLAN_HAVE_GDAL
 std::string s57Support() { return {}; }
 #endif
+
+#ifndef USVPLAN_HAVE_GMT
+// A build without GMT: GSHHG is refused (gshhg_coastline.cpp has the real one).
+namespace coastline_detail {
+void readGshhg(Reading& rd, const GshhgRequest&, const GeoBox&) {
+  rd.fail("gshhg", "GSHHG coastlines need a build with GMT (cmake -DUSVPLAN_WITH_GMT=ON; Debian package libgmt-dev)");
+}
+std::string gshhgVersion() { return {}; }
+}  // namespace coastline_detail
+std::string gshhgSupport() { return {}; }
+#endif
+
+namespace coastline_detail {
+std::string gshhgPackage(char letter) {
+  switch (letter) {
+    case 'f': return "gmt-gshhg-full";
+    case 'h': return "gmt-gshhg-high";
+    default: return "gmt-gshhg-low";  // intermediate, low and crude
+  }
+}
+}  // namespace coastline_detail
 
 std::string s57NeedsGdalMessage() {
   return "S-57 charts need a build with GDAL (cmake -DUSVPLAN_WITH_GDAL=ON; Debian package libgdal-dev)";
@@ -321,39 +343,41 @@ BPoly simplified(const BPoly& p, double tolerance) {
   return p;
 }
 
-}  // namespace
 
-Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& bounds,
-                        const std::optional<LocalProjection>& projection, const CoastlineOptions& options) {
-  Reading rd;
-  rd.file = file_in.string();
-  rd.units = options.units;
-  std::filesystem::path file = file_in;
-  const bool folder = std::filesystem::is_directory(file);
-  if (folder) {
-    if (options.layer.empty()) rd.fail("", "is a folder: name the shapefile in it with layer: NAME");
-    file = file / (options.layer + ".shp");
-    rd.file = file.string();
-    if (!std::filesystem::exists(file)) rd.fail("layer", fmt::format("no shapefile '{}' in the folder", options.layer));
+/// The bounds' image in longitude/latitude, a window around it and the step that densifies a
+/// ring before projection.
+struct GeoWindow {
+  BBox window;
+  GeoBox bounds;  // the bounds' image in longitude/latitude
+  double step{0};
+};
+
+GeoWindow geoWindowOf(const Bounds& bounds, const LocalProjection& projection) {
+  double lo_lon = std::numeric_limits<double>::infinity(), hi_lon = -lo_lon, lo_lat = lo_lon, hi_lat = -lo_lon;
+  const double lon0 = projection.origin().lon;
+  for (int i = 0; i <= 32; ++i) {
+    const double s = i / 32.0;
+    for (Vec2 p : {Vec2{bounds.min.x + s * bounds.width(), bounds.min.y}, Vec2{bounds.min.x + s * bounds.width(), bounds.max.y},
+                   Vec2{bounds.min.x, bounds.min.y + s * bounds.height()}, Vec2{bounds.max.x, bounds.min.y + s * bounds.height()}}) {
+      const LatLon g = projection.toLatLon(p);
+      const double lon = lon0 + std::remainder(g.lon - lon0, 360.0);
+      lo_lon = std::min(lo_lon, lon), hi_lon = std::max(hi_lon, lon);
+      lo_lat = std::min(lo_lat, g.lat), hi_lat = std::max(hi_lat, g.lat);
+    }
   }
-  if (!std::filesystem::exists(file)) rd.fail("", "file not found");
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  const bool shp = ext == ".shp", geojson = ext == ".geojson" || ext == ".json";
-  // S-57: a base cell (.000), or any other name GDAL's S57 driver recognises. An update cell
-  // (.001, .002, ...) alone has no geometry to speak of: GDAL applies it when reading the base.
-  const bool numbered = ext.size() == 4 && std::all_of(ext.begin() + 1, ext.end(), [](unsigned char c) { return std::isdigit(c); });
-  const bool s57 = ext == ".000" || (!shp && !geojson && !folder && isS57(file));
-  if (s57 && numbered && ext != ".000")
-    rd.fail("", fmt::format("is an S-57 update cell ({}): give the base cell (.000); the updates beside it are applied "
-                            "when it is read",
-                            ext));
-  if (!options.layer.empty() && !folder && !s57) rd.fail("layer", "applies to a folder of shapefiles or an S-57 chart only");
-  if (shp) readShapefile(rd, file);
-  else if (geojson) readGeoJson(rd, file);
-  else if (s57) readS57(rd, file, options.layer);
-  else rd.fail("", fmt::format("unknown coastline format '{}' (expected .shp, .geojson, .json or an S-57 chart .000)", ext));
+  GeoWindow w;
+  w.bounds = {lo_lon, lo_lat, hi_lon, hi_lat};
+  const double pad_lon = 0.1 * (hi_lon - lo_lon) + 0.01, pad_lat = 0.1 * (hi_lat - lo_lat) + 0.01;
+  w.window = BBox(BPoint(lo_lon - pad_lon, std::max(-90.0, lo_lat - pad_lat)),
+                  BPoint(hi_lon + pad_lon, std::min(90.0, hi_lat + pad_lat)));
+  w.step = std::min(hi_lon - lo_lon, hi_lat - lo_lat) / 200.0;
+  return w;
+}
 
+/// What every format shares once read: the cut to the bounds (in degrees first, through the
+/// window), the projection, Douglas–Peucker, and for GSHHG the lakes taken out of their land.
+Coastline finishCoastline(Reading& rd, const Bounds& bounds, const std::optional<LocalProjection>& projection,
+                          const CoastlineOptions& options) {
   const bool degrees = rd.units == CoordinateUnits::Degrees;
   if (degrees && !projection) rd.fail("", "is in longitude/latitude: the scenario needs origin: {lat, lon} to place it");
   const double diagonal = std::hypot(bounds.width(), bounds.height());
@@ -361,32 +385,16 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
 
   // In degrees, a first cut to a longitude/latitude window around the bounds keeps far-away
   // land (a continent) out of the projection; the exact cut happens in metres.
-  BBox geo_window;
-  GeoBox bounds_geo;  // the bounds' image in longitude/latitude
-  double geo_step = 0.0;
-  if (degrees) {
-    double lo_lon = std::numeric_limits<double>::infinity(), hi_lon = -lo_lon, lo_lat = lo_lon, hi_lat = -lo_lon;
-    const double lon0 = projection->origin().lon;
-    for (int i = 0; i <= 32; ++i) {
-      const double s = i / 32.0;
-      for (Vec2 p : {Vec2{bounds.min.x + s * bounds.width(), bounds.min.y}, Vec2{bounds.min.x + s * bounds.width(), bounds.max.y},
-                     Vec2{bounds.min.x, bounds.min.y + s * bounds.height()}, Vec2{bounds.max.x, bounds.min.y + s * bounds.height()}}) {
-        const LatLon g = projection->toLatLon(p);
-        const double lon = lon0 + std::remainder(g.lon - lon0, 360.0);
-        lo_lon = std::min(lo_lon, lon), hi_lon = std::max(hi_lon, lon);
-        lo_lat = std::min(lo_lat, g.lat), hi_lat = std::max(hi_lat, g.lat);
-      }
-    }
-    bounds_geo = {lo_lon, lo_lat, hi_lon, hi_lat};
-    const double pad_lon = 0.1 * (hi_lon - lo_lon) + 0.01, pad_lat = 0.1 * (hi_lat - lo_lat) + 0.01;
-    geo_window = BBox(BPoint(lo_lon - pad_lon, std::max(-90.0, lo_lat - pad_lat)),
-                      BPoint(hi_lon + pad_lon, std::min(90.0, hi_lat + pad_lat)));
-    geo_step = std::min(hi_lon - lo_lon, hi_lat - lo_lat) / 200.0;
-  }
+  GeoWindow gw;
+  if (degrees) gw = geoWindowOf(bounds, *projection);
+  const BBox& geo_window = gw.window;
+  const GeoBox& bounds_geo = gw.bounds;
+  const double geo_step = gw.step;
   const BBox box(BPoint(bounds.min.x, bounds.min.y), BPoint(bounds.max.x, bounds.max.y));
 
   Coastline out;
   std::size_t kept_sources = 0, holes = 0, tiny = 0, before = 0, after = 0;
+  std::vector<std::vector<Ring>> by_level{{}};  // in metres; files give level 1 only
   for (const SourcePolygon& sp : rd.polygons) {
     std::vector<Ring> pieces;  // in metres, before the exact clip
     if (degrees) {
@@ -424,7 +432,9 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
         Ring r = fromBoost(s);
         if (r.size() < 3) continue;
         after += r.size();
-        out.land.push_back(std::move(r));
+        const auto level = static_cast<std::size_t>(std::clamp(sp.level, 1, 4));
+        if (by_level.size() < level) by_level.resize(level);
+        by_level[level - 1].push_back(std::move(r));
         kept = true;
       }
     }
@@ -432,6 +442,17 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
       ++kept_sources;
       holes += sp.holes;
     }
+  }
+  std::size_t lakes_kept = 0;
+  if (by_level.size() == 1) {
+    out.land = std::move(by_level[0]);
+  } else {
+    // GSHHG's lakes: water taken out of the land around them, then strips (shore_rings.hpp).
+    LandPieces pieces = landWithLakes(by_level);
+    out.land = std::move(pieces.polygons);
+    lakes_kept = pieces.lakes_kept;
+    after = 0;
+    for (const Ring& r : out.land) after += r.size();
   }
   if (out.land.empty() && degrees && rd.coverage) {
     // Nothing reached the bounds: tell open water from the wrong file (or the wrong origin).
@@ -453,6 +474,11 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
                                   "vertices (Douglas–Peucker {:.3g} m)",
                                   rd.file, kept_sources, rd.polygons.size(), out.land.size(),
                                   out.land.size() == 1 ? "" : "s", before, after, tolerance));
+  if (lakes_kept > 0)
+    out.notes.push_back(fmt::format("coastline {}: {} lake{} inside land kept as water: the land around {} cut into "
+                                    "strips across {}",
+                                    rd.file, lakes_kept, lakes_kept == 1 ? "" : "s", lakes_kept == 1 ? "it is" : "them",
+                                    lakes_kept == 1 ? "it" : "each"));
   if (holes > 0)
     out.notes.push_back(fmt::format("coastline {}: {} hole{} (lakes) dropped: the land around them counts as solid",
                                     rd.file, holes, holes == 1 ? "" : "s"));
@@ -460,6 +486,66 @@ Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& boun
     out.notes.push_back(fmt::format("coastline {}: {} piece{} smaller than the tolerance squared dropped", rd.file, tiny,
                                     tiny == 1 ? "" : "s"));
   return out;
+}
+
+}  // namespace
+
+Coastline readCoastline(const std::filesystem::path& file_in, const Bounds& bounds,
+                        const std::optional<LocalProjection>& projection, const CoastlineOptions& options) {
+  Reading rd;
+  rd.file = file_in.string();
+  rd.units = options.units;
+  std::filesystem::path file = file_in;
+  const bool folder = std::filesystem::is_directory(file);
+  if (folder) {
+    if (options.layer.empty()) rd.fail("", "is a folder: name the shapefile in it with layer: NAME");
+    file = file / (options.layer + ".shp");
+    rd.file = file.string();
+    if (!std::filesystem::exists(file)) rd.fail("layer", fmt::format("no shapefile '{}' in the folder", options.layer));
+  }
+  if (!std::filesystem::exists(file)) rd.fail("", "file not found");
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const bool shp = ext == ".shp", geojson = ext == ".geojson" || ext == ".json";
+  // S-57: a base cell (.000), or any other name GDAL's S57 driver recognises. An update cell
+  // (.001, .002, ...) alone has no geometry to speak of: GDAL applies it when reading the base.
+  const bool numbered = ext.size() == 4 && std::all_of(ext.begin() + 1, ext.end(), [](unsigned char c) { return std::isdigit(c); });
+  const bool s57 = ext == ".000" || (!shp && !geojson && !folder && isS57(file));
+  if (s57 && numbered && ext != ".000")
+    rd.fail("", fmt::format("is an S-57 update cell ({}): give the base cell (.000); the updates beside it are applied "
+                            "when it is read",
+                            ext));
+  if (!options.layer.empty() && !folder && !s57) rd.fail("layer", "applies to a folder of shapefiles or an S-57 chart only");
+  if (shp) readShapefile(rd, file);
+  else if (geojson) readGeoJson(rd, file);
+  else if (s57) readS57(rd, file, options.layer);
+  else rd.fail("", fmt::format("unknown coastline format '{}' (expected .shp, .geojson, .json or an S-57 chart .000)", ext));
+  return finishCoastline(rd, bounds, projection, options);
+}
+
+std::optional<GshhgRequest> gshhgRequest(const std::string& resolution, int max_level) {
+  static constexpr std::pair<const char*, char> kResolutions[] = {
+      {"full", 'f'}, {"high", 'h'}, {"intermediate", 'i'}, {"low", 'l'}, {"crude", 'c'}};
+  for (const auto& [name, letter] : kResolutions)
+    if (resolution == name) return GshhgRequest{name, letter, max_level};
+  return std::nullopt;
+}
+
+Coastline readGshhgCoastline(const GshhgRequest& request, const Bounds& bounds, const LocalProjection& projection,
+                             const CoastlineOptions& options) {
+  Reading rd;
+  rd.file = fmt::format("GSHHG {}", request.name);
+  rd.units = CoordinateUnits::Degrees;
+  if (request.max_level < 1 || request.max_level > 4)
+    rd.fail("levels", fmt::format("GSHHG has levels 1 to 4, not {}", request.max_level));
+  // GMT's window is a little wider than the pipeline's: rings closed along its edge are cut
+  // away again by the exact clip, so no land edge lies on the clip's own edge.
+  const GeoWindow gw = geoWindowOf(bounds, projection);
+  const double pad = 0.01;
+  const GeoBox window{gw.window.min_corner().x() - pad, std::max(-90.0, gw.window.min_corner().y() - pad),
+                      gw.window.max_corner().x() + pad, std::min(90.0, gw.window.max_corner().y() + pad)};
+  readGshhg(rd, request, window);
+  return finishCoastline(rd, bounds, projection, options);
 }
 
 }  // namespace usvplan

@@ -925,10 +925,44 @@ void loadRealData(const RealDataKeys& keys, const Ctx& ctx, Draft& d) {
 
   if (keys.coastlines) {
     for (const Value& item : keys.coastlines->items()) {
-      const MapReader m = item.map({"file", "tolerance", "layer", "units", "fallback", "margin"});
+      const MapReader m = item.map({"file", "gshhg", "levels", "tolerance", "layer", "units", "fallback", "margin"});
       const std::optional<double> margin = m.has("margin") ? std::optional<double>(readMargin(*m.get("margin"))) : std::nullopt;
       CoastlineOptions o;
       if (auto x = m.get("tolerance")) o.tolerance = x->nonNegative();
+      const auto add = [&](const Coastline& c) {
+        for (std::size_t k = 0; k < c.land.size(); ++k) {
+          d.islands.push_back(c.land[k]);
+          d.island_where.push_back(Where{fmt::format("{} polygon {}", item.path(), k), item.where().line});
+          d.island_margin.push_back(margin);
+        }
+        d.s.notes.insert(d.s.notes.end(), c.notes.begin(), c.notes.end());
+      };
+      if (auto g = m.get("gshhg")) {
+        if (m.has("file")) item.fail("give either file: or gshhg:, not both");
+        for (const char* key : {"layer", "units", "fallback"})
+          if (auto x = m.get(key)) x->fail(fmt::format("does not apply to gshhg: (GSHHG is longitude/latitude, one dataset)"));
+        if (!proj) g->fail("GSHHG is longitude/latitude: the scenario needs origin: {lat, lon}");
+        const std::string resolution = g->choice({"full", "high", "intermediate", "low", "crude"});
+        int max_level = 1;
+        if (auto lv = m.get("levels")) {
+          // Levels nest (a lake is inside land, an island inside a lake): only 1..k make sense.
+          const std::vector<Value> items = lv->items();
+          if (items.empty()) lv->fail("needs at least level 1");
+          for (std::size_t k = 0; k < items.size(); ++k) {
+            const auto level = items[k].unsignedInteger();
+            if (level != k + 1)
+              items[k].fail(fmt::format("levels nest (1 land, 2 lakes, 3 islands in lakes, 4 ponds): give 1 to k in order, "
+                                        "e.g. [1, 2]; {} here is out of place",
+                                        level));
+          }
+          max_level = static_cast<int>(items.size());
+          if (max_level > 4) items[4].fail("GSHHG has levels 1 to 4");
+        }
+        const GshhgRequest request = *gshhgRequest(resolution, max_level);
+        add(readData(item, [&] { return readGshhgCoastline(request, d.s.bounds, *proj, o); }));
+        continue;
+      }
+      if (auto lv = m.get("levels")) lv->fail("applies to gshhg: only");
       if (auto x = m.get("layer")) o.layer = x->text();
       if (auto x = m.get("units")) {
         const std::string u = x->choice({"auto", "degrees", "metres"});
@@ -939,13 +973,7 @@ void loadRealData(const RealDataKeys& keys, const Ctx& ctx, Draft& d) {
         d.s.notes.push_back(fmt::format("{}: {} not found; using the fallback", item.path(), file.string()));
         file = dataFile(ctx, *m.get("fallback"));
       }
-      const Coastline c = readData(item, [&] { return readCoastline(file, d.s.bounds, proj, o); });
-      for (std::size_t k = 0; k < c.land.size(); ++k) {
-        d.islands.push_back(c.land[k]);
-        d.island_where.push_back(Where{fmt::format("{} polygon {}", item.path(), k), item.where().line});
-        d.island_margin.push_back(margin);
-      }
-      d.s.notes.insert(d.s.notes.end(), c.notes.begin(), c.notes.end());
+      add(readData(item, [&] { return readCoastline(file, d.s.bounds, proj, o); }));
     }
   }
 

@@ -51,6 +51,31 @@ struct Coastline {
 Coastline readCoastline(const std::filesystem::path& file, const Bounds& bounds,
                         const std::optional<LocalProjection>& projection, const CoastlineOptions& options = {});
 
+/// GSHHG (the Global Self-consistent, Hierarchical, High-resolution Geography database) at one
+/// of its five resolutions, read through GMT: `coastlines: [{gshhg: full, levels: [1, 2]}]`.
+struct GshhgRequest {
+  std::string name{"full"};  ///< full, high, intermediate, low or crude
+  char letter{'f'};          ///< GMT's -D letter of `name`: f, h, i, l or c
+  /// Levels 1..max_level are read: 1 land only (lakes are solid land: the default), 2 with
+  /// lakes kept as water, 3 with islands in the lakes, 4 with ponds on those islands.
+  int max_level{1};
+};
+
+/// The request for a resolution name (full, high, intermediate, low, crude), or nullopt.
+std::optional<GshhgRequest> gshhgRequest(const std::string& resolution, int max_level);
+
+/// The land of GSHHG inside the bounds, by GMT's `coast` module over the bounds' longitude/
+/// latitude window, joined into polygons by level (shore_rings.hpp), then clipped, projected and
+/// simplified as readCoastline does for a file (options.tolerance; layer and units do not
+/// apply). Lakes (max_level >= 2) stay water: land around one is cut into strips across it. A
+/// build without GMT, or a resolution whose package is not installed, is refused with
+/// InputError naming the package.
+Coastline readGshhgCoastline(const GshhgRequest& request, const Bounds& bounds, const LocalProjection& projection,
+                             const CoastlineOptions& options = {});
+
+/// "GMT 6.4.0" when this build reads GSHHG; empty when built without GMT (libgmt-dev).
+std::string gshhgSupport();
+
 /// "GDAL 3.6.2" (the GDAL release in use) when this build reads S-57 charts; empty when it was
 /// built without GDAL (cmake -DUSVPLAN_WITH_GDAL=OFF, or AUTO without libgdal-dev).
 std::string s57Support();
