@@ -336,5 +336,5 @@ if(TARGET usvplan_python)
     "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_py_next}), python3-numpy")
 endif()
 # The headers' own dependencies, for building against the library (find_package(usvplan)).
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libboost-dev, nlohmann-json3-dev, libfmt-dev, cmake, g++, python-cartopy-data")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libboost-dev, nlohmann-json3-dev, libfmt-dev, cmake, g++, python-cartopy-data, gmt-gshhg-full")
 include(CPack)

@@ -366,5 +366,38 @@ TEST(DwaRegistry, BadContextIsAClearError) {
   EXPECT_THROW(p->decide(ctx), Error);
 }
 
+
+/// A rollout at constant surge speed u and yaw rate r from heading h0, sampled every dt.
+Candidate arcRollout(double h0, double r, double seconds, double dt = 1.0) {
+  Candidate c;
+  c.rollout_dt = dt;
+  VesselState s;
+  s.heading = h0;
+  s.u = 10.0;
+  s.r = r;
+  for (double t = 0.0; t <= seconds + 1e-9; t += dt) {
+    c.states.push_back(s);
+    s.position = s.position + Vec2::polar(s.u * dt, s.heading);
+    s.heading = wrapAngle(s.heading + r * dt);
+  }
+  c.end_ground_velocity = Vec2::polar(10.0, c.end().heading);
+  return c;
+}
+
+// Eq. 16's H counts the turn: a rollout that loops a full circle back to the wanted course is
+// 2 pi off, not on course (the wrapped reading tied it with holding course; docs/paper-notes.md).
+TEST(HeadingTerm, ALoopIsNotOnCourse) {
+  const double north = kPi / 2;
+  const Candidate straight = arcRollout(north, 0.0, 40.0);
+  const Candidate loop = arcRollout(north, kTwoPi / 40.0, 40.0);  // one full turn in 40 s
+  EXPECT_NEAR(wrapAngle(loop.end().heading - north), 0.0, 1e-9);  // ends where it began
+  EXPECT_NEAR(endCourseErrorAlongTheTurn(straight, straight.end().heading, north), 0.0, 1e-12);
+  EXPECT_NEAR(endCourseErrorAlongTheTurn(loop, loop.end().heading, north), kTwoPi, 1e-9);
+  // Within half a turn both readings agree: 30 degrees to port of a wanted north-east.
+  const Candidate port = arcRollout(north, (kPi / 6) / 10.0, 10.0);
+  const double wanted = kPi / 4;
+  EXPECT_NEAR(endCourseErrorAlongTheTurn(port, port.end().heading, wanted), angleDiff(port.end().heading, wanted), 1e-9);
+}
+
 }  // namespace
 }  // namespace usvplan

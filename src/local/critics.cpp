@@ -56,10 +56,28 @@ double HeadingCritic::score(const Candidate& c) const {
   const VesselState& e = c.end();
   const bool moving = e.u >= kMinCourseSpeed && c.end_ground_velocity.norm() >= kMinCourseSpeed;
   const double course = moving ? c.end_ground_velocity.angle() : e.heading;
-  if (use_course_) return kPi - std::abs(angleDiff(course_, course));
-  const Vec2 to = target_ - e.position;
-  if (to.squaredNorm() < 1e-12) return kPi;
-  return kPi - std::abs(angleDiff(to.angle(), course));
+  double wanted = course_;
+  if (!use_course_) {
+    const Vec2 to = target_ - e.position;
+    if (to.squaredNorm() < 1e-12) return kPi;
+    wanted = to.angle();
+  }
+  return std::max(0.0, kPi - std::abs(endCourseErrorAlongTheTurn(c, course, wanted)));
+}
+
+// Reading of eq. 16's H (docs/paper-notes.md, "The heading term counts the turn"): the end
+// course's error is measured along the turn the rollout makes, from the present heading, not
+// wrapped. A rollout long enough to turn a full circle (a 40 s horizon at 0.3 rad/s turns 12
+// rad) then scores its loop as the error it is, instead of π for ending where it began:
+// wrapped, loops tied with holding course and the vessel wove and circled behind a slower ship
+// on the coast demo. Within half a turn of the present heading both readings agree.
+double endCourseErrorAlongTheTurn(const Candidate& c, double course, double wanted) {
+  const VesselState& start = c.states.front();
+  double turned = 0.0;  // unwrapped heading change over the rollout (each step is far below pi)
+  for (std::size_t k = 1; k < c.states.size(); ++k) turned += angleDiff(c.states[k].heading, c.states[k - 1].heading);
+  const double crab = angleDiff(course, c.end().heading);  // course over ground vs heading at the end
+  const double needed = angleDiff(wanted, start.heading);  // the shorter turn to the wanted course
+  return turned + crab - needed;
 }
 
 double VelocityCritic::score(const Candidate& c) const { return std::max(0.0, c.cmd.u); }

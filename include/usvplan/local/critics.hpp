@@ -66,11 +66,17 @@ class WeightedCritic : public Critic {
 /// from there to the target| (the classic DWA heading term, crab-aware). The target is the
 /// lookahead point pushed along the line of sight by the rollouts' reach, so a rollout longer
 /// than the lookahead distance is not scored as overshooting it. With a course hint (COLREGs)
-/// the score is pi - |angle between the end course and the hinted course|.
+/// the score is pi - |angle between the end course and the hinted course|. Both angles are
+/// counted along the rollout's turn (endCourseErrorAlongTheTurn): a loop is not "on course".
 /// Arrival: once the goal disc is within the rollouts' reach (and no COLREGs course is hinted),
 /// the score is pi x (1 - closest approach of the rollout to the goal / (reach + tolerance)),
 /// pi for every rollout that enters the disc. Scoring the end's bearing there lets a vessel whose
 /// turning circle does not fit around the goal orbit it for ever at the turning radius.
+/// The heading term's error (rad, signed): the course over ground `course` at the rollout's end
+/// against the `wanted` course, counted along the turn the rollout makes from its first heading
+/// (a full circle is an error of 2 pi, not 0). H = max(0, pi - |error|).
+double endCourseErrorAlongTheTurn(const Candidate& c, double course, double wanted);
+
 class HeadingCritic final : public WeightedCritic {
  public:
   /// Default weight: heading_weight (alpha).
