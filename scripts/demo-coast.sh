@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The real-data demo in one command: a USV sails north up the Great Belt (Denmark) along a real
-# (GSHHS) coastline, through a gridded NetCDF current, among AIS ships; COC-RRT* plans, the
-# proposed COLREGs + D* local planner sails. See docs/real-data.md.
+# The real-data demo in one command: a USV sails north up the Great Belt (Denmark) along the real
+# coastline (GSHHG at full resolution, 150 m margin), through a gridded NetCDF current, among AIS
+# ships; COC-RRT* plans, the proposed COLREGs + D* local planner sails. See docs/real-data.md.
+# Without GSHHG full (gmt-gshhg-full) or a build without GMT it sails demo-crude.yaml instead.
 #
 #   scripts/demo-coast.sh [BUILD_DIR]      (default: build)
 #
@@ -25,8 +26,13 @@ for f in currents.nc ais.csv gshhs-great-belt.geojson; do
     break
   fi
 done
-if [ ! -f /usr/share/cartopy/data/shapefiles/gshhs/c/GSHHS_c_L1.shp ]; then
-  echo "demo-coast: GSHHS shapefile not installed (apt-get install python-cartopy-data): using the extracted copy"
+if ! why=$("$CLI" check "$SCENE" 2>&1 >/dev/null); then
+  echo "demo-coast: $SCENE cannot be loaded here: $why" >&2
+  SCENE=scenarios/demo-coast/demo-crude.yaml
+  echo "demo-coast: sailing $SCENE (the crude coastline) instead" >&2
+  if [ ! -f /usr/share/cartopy/data/shapefiles/gshhs/c/GSHHS_c_L1.shp ]; then
+    echo "demo-coast: GSHHS shapefile not installed (apt-get install python-cartopy-data): using the extracted copy"
+  fi
 fi
 
 mkdir -p "$OUT"

@@ -34,11 +34,25 @@ TEST(ColregsFixes, TheImazuProblemsThatFailedNowComply) {
 
 // Rule 8(d): the give-way duty to BELT FERRY lasts until the resumed route no longer closes on it.
 TEST(ColregsFixes, TheCoastDemoCompliesWithEveryShip) {
-  const Scenario s = loadScenario(scenes() / "demo-coast" / "demo.yaml");
+  const Scenario s = loadScenario(scenes() / "demo-coast" / "demo-crude.yaml");
   const SimResult r = simulate(s, "coc-rrtstar", "proposed");
   expectEveryEncounterCompliant(r);
   ASSERT_EQ(r.encounters.size(), 3u);
 }
+
+#ifdef USVPLAN_HAVE_GMT
+// At full resolution with a 150 m margin: before eq. 16's heading counted the turn, the own ship
+// looped behind KAROLINE and drifted off the map (docs/paper-notes.md).
+TEST(ColregsFixes, TheFullResolutionCoastDemoArrivesCompliant) {
+  const Scenario s = loadScenario(scenes() / "demo-coast" / "demo.yaml");
+  const SimResult r = simulate(s, "coc-rrtstar", "proposed");
+  EXPECT_TRUE(r.reached_goal) << r.message;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.sailing_time, 1.1 * r.first_plan.sailing_time);
+  expectEveryEncounterCompliant(r);
+  ASSERT_EQ(r.encounters.size(), 3u);
+}
+#endif
 
 ColregsThresholds defaults() { return colregsThresholds(ColregsParams{}); }
 

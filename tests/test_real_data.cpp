@@ -729,7 +729,7 @@ coastlines: [{file: missing.shp, fallback: copy.geojson}]
 }
 
 TEST(RealDataScenario, DemoCoastLoads) {
-  const Scenario s = loadScenario(fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "demo-coast" / "demo.yaml");
+  const Scenario s = loadScenario(fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "demo-coast" / "demo-crude.yaml");
   EXPECT_GE(s.islands.size(), 3u);  // Zealand, Funen, Langeland (and a corner of Aeroe)
   EXPECT_EQ(s.ships.size(), 3u);
   EXPECT_TRUE(s.current->timeVarying());
@@ -737,6 +737,27 @@ TEST(RealDataScenario, DemoCoastLoads) {
   EXPECT_FALSE(s.current->hasData({-20000, 10000}, 0));  // on Funen
   EXPECT_EQ(formatUtcTime(*s.start_utc), "2024-01-01T00:00:00Z");
 }
+
+#ifdef USVPLAN_HAVE_GMT
+// The demo itself: GSHHG at full resolution with a 150 m margin (a build with GMT).
+TEST(RealDataScenario, DemoCoastAtFullResolutionLoads) {
+  const Scenario s = loadScenario(fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "demo-coast" / "demo.yaml");
+  EXPECT_GE(s.islands.size(), 50u);  // the crude level has 4 pieces here
+  std::size_t vertices = 0;
+  for (const Polygon& p : s.islands.polygons()) vertices += p.size();
+  EXPECT_GT(vertices, 3000u);
+  ASSERT_EQ(s.island_margins.size(), s.islands.size());
+  for (double m : s.island_margins) EXPECT_EQ(m, 150.0);
+  EXPECT_EQ(s.inflation, 1.0);
+  EXPECT_EQ(s.ships.size(), 3u);
+  // Every planning outline keeps 150 m from its real one.
+  for (std::size_t i = 0; i < s.islands.size(); ++i)
+    for (const Vec2& v : s.inflated_islands.polygons()[i]) {
+      const ObstacleMap one({s.islands.polygons()[i]});
+      ASSERT_GE(one.nearest(v).distance, 150.0 - 1e-6) << "island " << i;
+    }
+}
+#endif
 
 TEST(RealDataScenario, DemoCoastExtractMatchesTheSystemGshhs) {
   const fs::path gshhs = "/usr/share/cartopy/data/shapefiles/gshhs/c/GSHHS_c_L1.shp";

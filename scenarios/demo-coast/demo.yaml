@@ -1,6 +1,7 @@
 # usvplan real-data demo (docs/real-data.md): the Great Belt (Storebaelt), Denmark.
-#   coastline: GSHHS crude level 1, clipped at load time from the Debian python-cartopy-data
-#              shapefile, or the extracted copy beside this file when that is not installed
+#   coastline: GSHHG at full resolution through GMT (Debian gmt-gshhg-full, libgmt), 150 m
+#              safety margin from every shore (a true offset), Douglas-Peucker 10 m;
+#              demo-crude.yaml is the same voyage on the crude coastline with eq. 2's 1.02
 #   current:   currents.nc, a SYNTHETIC CMEMS-style field (tidal-like flow plus two eddies,
 #              land as _FillValue, int16 packed) made by scripts/make-demo-data.py
 #   traffic:   ais.csv, three AIS-style ships in MarineCadastre's CSV layout
@@ -20,12 +21,10 @@ vessel:
   radius: 5.0          # m
 current:
   grid: {file: currents.nc, u: uo, v: vo, start_time: "2024-01-01T00:00:00Z"}
-obstacles:
-  inflation: 1.02      # eq. 2 scales about each centroid: kept small for coast-sized polygons
 coastlines:
-  - file: /usr/share/cartopy/data/shapefiles/gshhs/c/GSHHS_c_L1.shp
-    fallback: gshhs-great-belt.geojson
-    tolerance: 100     # m, Douglas-Peucker
+  - gshhg: full        # GSHHG level 1 (land); lakes inside it count as land: a sea voyage
+    tolerance: 10      # m, Douglas-Peucker (4090 -> 3483 vertices in the bounds)
+    margin: 150        # m from every shore, the islets' as the mainland's
 ais: {file: ais.csv}   # t = 0 is the current's start_time
 planner:               # the paper's parameters are for a 1 km map; this one is 50 x 85 km
   step: 2000

@@ -1,9 +1,7 @@
-# usvplan real-data demo (docs/real-data.md) with a safety margin in metres instead of eq. 2:
-# the same as demo.yaml but `obstacles.margin: 300` (300 m from every shore) for `inflation: 1.02`.
-# `simulate --seed 1` runs into the time limit behind KAROLINE (docs/real-data.md, "A safety margin
-# in metres instead of eq. 2"); seeds 2 and 3 reach the goal.
-#
-# The Great Belt (Storebaelt), Denmark.
+# usvplan real-data demo (docs/real-data.md) as it was before GSHHG full: the crude coastline
+# and eq. 2's 1.02 about each coast's centroid. demo.yaml is the same voyage at full resolution
+# with a 150 m margin; this file stays for the comparison (docs/real-data.md) and for builds
+# without GMT. The Great Belt (Storebaelt), Denmark.
 #   coastline: GSHHS crude level 1, clipped at load time from the Debian python-cartopy-data
 #              shapefile, or the extracted copy beside this file when that is not installed
 #   current:   currents.nc, a SYNTHETIC CMEMS-style field (tidal-like flow plus two eddies,
@@ -11,7 +9,7 @@
 #   traffic:   ais.csv, three AIS-style ships in MarineCadastre's CSV layout
 # Positions are metres about `origin` (x east, y north); the comments give them in degrees.
 format: 1
-name: demo-coast-margin
+name: demo-coast-crude
 description: "Real-data demo: a USV sails north up the Great Belt past Langeland through a gridded current, meeting AIS traffic."
 origin: {lat: 55.2, lon: 10.85}
 bounds: [[-25000, -40000], [25000, 45000]]       # 54.84...55.60 N, 10.46...11.24 E
@@ -26,7 +24,7 @@ vessel:
 current:
   grid: {file: currents.nc, u: uo, v: vo, start_time: "2024-01-01T00:00:00Z"}
 obstacles:
-  margin: 300          # m from every shore: a true offset of each outline (docs/scenario-format.md)
+  inflation: 1.02      # eq. 2 scales about each centroid: kept small for coast-sized polygons
 coastlines:
   - file: /usr/share/cartopy/data/shapefiles/gshhs/c/GSHHS_c_L1.shp
     fallback: gshhs-great-belt.geojson
