@@ -1,6 +1,6 @@
-// Time to quality on scene 1 (docs/benchmarks.md): for each global planner, the compute (CPU)
-// time until its path sails within 5% and within 2% of `reference`'s, median over seeds, all
-// planners in one run so the ratios compare like with like.
+// Time to quality on scene 1, or on any scenario (docs/benchmarks.md): for each global planner,
+// the compute (CPU) time until its path sails within 5% and within 2% (or the --bars given) of
+// `reference`'s, median over seeds, all planners in one run so the ratios compare like with like.
 //
 // Deterministic planners run once: their time is their compute time if their gap meets the bar.
 // Sampling planners run fresh plans with budgets 250, 500, 1000, 2000, ... iterations (up to
@@ -11,7 +11,9 @@
 //   astar-time gap, and its compute time / reference's  (targets <= 0.5%, < 1/10)
 //
 // usage: bench_time_to_quality [--seeds N] [--max-iterations N] [--planners a,b,...] [--scenes DIR]
-//                              [--pair sx,sy,gx,gy]
+//                              [--pair sx,sy,gx,gy] [--scenario FILE] [--bars 5,2,1]
+//   --scenario: plan FILE's voyage instead of scene 1's (the archipelago: docs/real-data.md)
+//   --bars:     the gaps to time, in percent of the reference's sailing time (default 5,2)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +42,6 @@ using namespace usvplan;
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kBars[] = {0.05, 0.02};
 
 struct Options {
   int seeds{5};
@@ -48,6 +49,8 @@ struct Options {
   std::vector<std::string> planners;
   std::optional<fs::path> scenes;
   std::optional<std::pair<Vec2, Vec2>> pair;
+  std::optional<fs::path> scenario;
+  std::vector<double> bars{0.05, 0.02};  ///< fractions, largest first
 };
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -70,6 +73,13 @@ Options parse(int argc, char** argv) {
     else if (a == "--max-iterations") o.max_iterations = std::stoull(value());
     else if (a == "--planners") o.planners = split(value(), ',');
     else if (a == "--scenes") o.scenes = value();
+    else if (a == "--scenario") o.scenario = value();
+    else if (a == "--bars") {
+      o.bars.clear();
+      for (const std::string& b : split(value(), ',')) o.bars.push_back(std::stod(b) / 100.0);
+      std::sort(o.bars.rbegin(), o.bars.rend());
+      if (o.bars.empty() || o.bars.back() <= 0.0) throw InputError("", "--bars", "expected positive percentages, e.g. 5,2,1");
+    }
     else if (a == "--pair") {
       const auto v = split(value(), ',');
       if (v.size() != 4) throw InputError("", "--pair", "expected sx,sy,gx,gy");
@@ -96,7 +106,7 @@ struct BarResult {
 
 struct PlannerSummary {
   std::string name;
-  std::vector<BarResult> per_seed[2];  ///< per bar
+  std::vector<std::vector<BarResult>> per_seed;  ///< per bar, per seed
   double best_gap{kInf};               ///< smallest gap seen in any run
   double largest_budget_time{0};       ///< median compute time of the largest budget run (lower bound when not reached)
   std::size_t runs{0};
@@ -127,17 +137,20 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     std::error_code ec;
     const fs::path dir = bench::findScenesDir(o.scenes, fs::read_symlink("/proc/self/exe", ec));
-    Scenario scene = loadScenario(dir / "scene1-currents.yaml");
+    Scenario scene = loadScenario(o.scenario ? *o.scenario : dir / "scene1-currents.yaml");
+    const std::string label = o.scenario ? scene.name : std::string("scene 1");
+    const std::size_t nbars = o.bars.size();
     if (o.pair) scene = scene.withStartGoal(o.pair->first, o.pair->second);
     const PlanRequest request = voyagePlanRequest(scene);
 
     Rng ref_rng(1);
     const PlanResult ref = makeGlobalPlanner("reference", scene.params)->plan(request, ref_rng);
     if (!ref.feasible) throw InfeasibleError("reference found no path: " + ref.message);
-    std::printf("scene 1 %s, reference: %.4f s sailing, %.3f s CPU\n", bench::pairLabel({request.start, request.goal}).c_str(),
-                ref.sailing_time, ref.compute_time);
-    std::printf("bars: within 5%% (%.4f s) and 2%% (%.4f s) of the reference; %d seeds, budgets 250 x 2^k up to %llu\n\n",
-                ref.sailing_time * 1.05, ref.sailing_time * 1.02, o.seeds,
+    std::printf("%s %s, reference: %.4f s sailing, %.3f s CPU\n", label.c_str(),
+                bench::pairLabel({request.start, request.goal}).c_str(), ref.sailing_time, ref.compute_time);
+    std::string bar_text;
+    for (double b : o.bars) bar_text += fmt::format("{}{:g}% ({:.4f} s)", bar_text.empty() ? "" : ", ", 100.0 * b, ref.sailing_time * (1.0 + b));
+    std::printf("bars: within %s of the reference; %d seeds, budgets 250 x 2^k up to %llu\n\n", bar_text.c_str(), o.seeds,
                 static_cast<unsigned long long>(o.max_iterations));
     std::fflush(stdout);
 
@@ -145,6 +158,7 @@ int main(int argc, char** argv) {
     for (const std::string& name : o.planners) {
       PlannerSummary sum;
       sum.name = name;
+      sum.per_seed.resize(nbars);
       auto planner = makeGlobalPlanner(name, scene.params);
       if (bench::deterministicPlanner(name)) {
         Rng rng(1);
@@ -153,11 +167,11 @@ int main(int argc, char** argv) {
         sum.best_gap = gap;
         sum.largest_budget_time = r.compute_time;
         sum.runs = 1;
-        for (int b = 0; b < 2; ++b) sum.per_seed[b].push_back(gap <= kBars[b] ? BarResult{r.compute_time, 0} : BarResult{});
+        for (std::size_t b = 0; b < nbars; ++b) sum.per_seed[b].push_back(gap <= o.bars[b] ? BarResult{r.compute_time, 0} : BarResult{});
       } else {
         std::vector<double> last_times;
         for (int seed = 1; seed <= o.seeds; ++seed) {
-          BarResult found[2];
+          std::vector<BarResult> found(nbars);
           double last_time = 0.0;
           for (std::uint64_t budget = 250; budget <= o.max_iterations; budget *= 2) {
             PlanRequest r = request;
@@ -168,19 +182,20 @@ int main(int argc, char** argv) {
             last_time = res.compute_time;
             const double gap = res.feasible ? res.sailing_time / ref.sailing_time - 1.0 : kInf;
             sum.best_gap = std::min(sum.best_gap, gap);
-            for (int b = 0; b < 2; ++b)
-              if (!std::isfinite(found[b].seconds) && gap <= kBars[b]) found[b] = {res.compute_time, budget};
-            if (std::isfinite(found[1].seconds)) break;
+            for (std::size_t b = 0; b < nbars; ++b)
+              if (!std::isfinite(found[b].seconds) && gap <= o.bars[b]) found[b] = {res.compute_time, budget};
+            if (std::isfinite(found.back().seconds)) break;
             // A planner that stopped short of its budget (rrt: first path) will not change with more.
             if (res.iterations < budget) break;
           }
-          for (int b = 0; b < 2; ++b) sum.per_seed[b].push_back(found[b]);
+          for (std::size_t b = 0; b < nbars; ++b) sum.per_seed[b].push_back(found[b]);
           last_times.push_back(last_time);
         }
         sum.largest_budget_time = median(last_times);
       }
-      std::printf("%-24s 5%%: %-32s 2%%: %-32s best gap %+.2f%%  (%zu runs)\n", name.c_str(), formatTime(sum.per_seed[0]).c_str(),
-                  formatTime(sum.per_seed[1]).c_str(), 100.0 * sum.best_gap, sum.runs);
+      std::string line = fmt::format("{:<24}", name);
+      for (std::size_t b = 0; b < nbars; ++b) line += fmt::format(" {:g}%: {:<32}", 100.0 * o.bars[b], formatTime(sum.per_seed[b]));
+      std::printf("%s best gap %+.2f%%  (%zu runs)\n", line.c_str(), 100.0 * sum.best_gap, sum.runs);
       std::fflush(stdout);
       summaries[name] = std::move(sum);
     }
@@ -191,7 +206,30 @@ int main(int argc, char** argv) {
       for (const BarResult& b : summaries.at(n).per_seed[bar]) t.push_back(b.seconds);
       return median(t);
     };
-    if (summaries.count("coc-rrtstar") && summaries.count("ompl-rrtstar")) {
+    const auto barIndex = [&](double bar) -> int {
+      for (std::size_t b = 0; b < nbars; ++b)
+        if (std::abs(o.bars[b] - bar) < 1e-12) return static_cast<int>(b);
+      return -1;
+    };
+    // Issue 21's bar: the best of usvplan's planners within 1% sooner than OMPL's BIT* within 5%.
+    if (const int b1 = barIndex(0.01), b5 = barIndex(0.05); b1 >= 0 && b5 >= 0 && summaries.count("ompl-bitstar")) {
+      std::string best;
+      double best_time = kInf;
+      for (const auto& [n, sum] : summaries) {
+        if (n.rfind("ompl-", 0) == 0) continue;
+        std::vector<double> t;
+        for (const BarResult& r : sum.per_seed[static_cast<std::size_t>(b1)]) t.push_back(r.seconds);
+        if (const double m = median(t); m < best_time) best_time = m, best = n;
+      }
+      std::vector<double> t;
+      for (const BarResult& r : summaries.at("ompl-bitstar").per_seed[static_cast<std::size_t>(b5)]) t.push_back(r.seconds);
+      const double bit = median(t);
+      if (best.empty()) std::printf("  no usvplan planner came within 1%% (ompl-bitstar to 5%%: %.4f s)\n", bit);
+      else
+        std::printf("  %s to 1%%: %.4f s; ompl-bitstar to 5%%: %s (target: the first sooner)\n", best.c_str(), best_time,
+                    std::isfinite(bit) ? fmt::format("{:.4f} s, ratio {:.2f}", bit, bit / best_time).c_str() : "not reached");
+    }
+    if (barIndex(0.02) == 1 && summaries.count("coc-rrtstar") && summaries.count("ompl-rrtstar")) {
       const double coc = medianTime("coc-rrtstar", 1), ompl = medianTime("ompl-rrtstar", 1);
       if (std::isfinite(coc) && std::isfinite(ompl))
         std::printf("  ompl-rrtstar / coc-rrtstar time to 2%%: %.1fx (target >= 20x)\n", ompl / coc);
