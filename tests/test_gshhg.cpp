@@ -3,11 +3,14 @@
 // point by point against GMT's own land/water test (`gmt select`), a client that is not ours.
 #include <gtest/gtest.h>
 
+#include <boost/geometry.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -19,7 +22,10 @@
 #include "usvplan/data/geo.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/data/shore_rings.hpp"
+#include "usvplan/env/boost_polygon.hpp"
 #include "usvplan/env/obstacles.hpp"
+#include "usvplan/global/planner.hpp"
+#include "usvplan/sim/simulator.hpp"
 
 namespace usvplan {
 namespace {
@@ -275,6 +281,32 @@ TEST(GshhgThroughGmt, OpenSeaAndAllLandWindows) {
   const Coastline all = readGshhgCoastline(*gshhgRequest("low", 1), {{-2000, -2000}, {2000, 2000}}, inland);
   ASSERT_EQ(all.land.size(), 1u);
   EXPECT_TRUE(ObstacleMap(all.land).inside({0, 0}));
+}
+
+// The archipelago voyage (scenarios/archipelago): a chart of thousands of islands, and a route
+// through its channels that keeps the 50 m margin from every real shore, measured by
+// Boost.Geometry (not by usvplan's own obstacle queries).
+TEST(GshhgThroughGmt, TheArchipelagoRouteKeepsFiftyMetresFromEveryShore) {
+  const Scenario s = loadScenario(fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "archipelago" / "turku-uto.yaml");
+  ASSERT_GT(s.islands.size(), 2000u);
+  std::size_t vertices = 0;
+  for (const Polygon& p : s.islands.polygons()) vertices += p.size();
+  EXPECT_GT(vertices, 30000u);
+  EXPECT_EQ(s.ships.size(), 20u);
+  EXPECT_TRUE(s.current->timeVarying());
+  Rng rng(1);
+  const PlanResult r = makeGlobalPlanner("astar", s.params)->plan(voyagePlanRequest(s), rng);
+  ASSERT_TRUE(r.feasible) << r.message;
+  EXPECT_GT(r.path_length, 80000.0);
+  std::vector<BoostPolygon> shores;
+  for (const Polygon& p : s.islands.polygons()) shores.push_back(toBoost(p));
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < r.path.size(); ++k) {
+    const BoostSegment leg(BoostPoint(r.path[k].x, r.path[k].y), BoostPoint(r.path[k + 1].x, r.path[k + 1].y));
+    for (const BoostPolygon& shore : shores) least = std::min(least, boost::geometry::distance(leg, shore));
+  }
+  EXPECT_GE(least, 50.0 - 1e-6);
+  EXPECT_LT(least, 60.0);  // the channels are narrow: the route does go near the margin
 }
 
 #else
