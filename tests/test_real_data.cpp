@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -170,6 +171,42 @@ TEST(GridField, BilinearInSpaceLinearInTime) {
     EXPECT_NEAR(f.at(p, -50).x, u0, 1e-6);         // and before the first
     EXPECT_TRUE(f.hasData(p, 0));
   }
+}
+
+// The planners' speed bound samples a gridded field at its time steps only: |v| is convex in t
+// between steps, so the largest speed over any interval is at its ends or a step (checked here
+// against dense sampling), as long as the land mask does not change from step to step.
+TEST(GridField, TimeBreakpointsAreTheStepsAndTheSpeedPeaksThere) {
+  CurrentGrid g = bilinearGrid();
+  g.t = {0, 100, 250};
+  const std::size_t per_step = g.x.size() * g.y.size();
+  for (std::size_t i = 0; i < per_step; ++i) {  // a third step that turns the flow round
+    g.u.push_back(-g.u[i]);
+    g.v.push_back(g.v[per_step + i] + 0.3f);
+  }
+  const GridCurrentField f(g);
+  const auto b = f.timeBreakpoints(-10, 300);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(*b, (std::vector<double>{0, 100, 250}));
+  EXPECT_EQ(*f.timeBreakpoints(50, 200), (std::vector<double>{100}));
+  for (const Vec2 p : {Vec2{-731, 123}, Vec2{250, -600}, Vec2{-999, 999}})
+    for (const auto& [t0, t1] : {std::pair{30.0, 220.0}, std::pair{0.0, 250.0}, std::pair{120.0, 130.0}}) {
+      double dense = 0.0, sparse = std::max(f.at(p, t0).norm(), f.at(p, t1).norm());
+      for (double t = t0; t <= t1; t += 0.25) dense = std::max(dense, f.at(p, t).norm());
+      const std::vector<double> steps = f.timeBreakpoints(t0, t1).value();
+      for (double t : steps) sparse = std::max(sparse, f.at(p, t).norm());
+      EXPECT_GE(sparse, dense - 1e-12) << p.x << "," << p.y << " [" << t0 << ", " << t1 << "]";
+    }
+  // A mask that changes between steps breaks the linearity: no breakpoints are claimed.
+  CurrentGrid h = g;
+  h.u[2 * per_step] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(GridCurrentField(h).timeBreakpoints(0, 300).has_value());
+  // A sum with the eddies of scene 3 is not piecewise linear; a static grid has none.
+  CurrentGrid one = bilinearGrid();
+  one.t = {0};
+  one.u.resize(per_step);
+  one.v.resize(per_step);
+  EXPECT_TRUE(GridCurrentField(one).timeBreakpoints(0, 100)->empty());
 }
 
 TEST(GridField, OutsideTheGridHasNoData) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <limits>
 
 #include "usvplan/core/rng.hpp"
@@ -74,6 +73,18 @@ bool SumField::timeVarying() const {
 }
 bool SumField::hasData(Vec2 p, double t) const {
   return std::all_of(parts_.begin(), parts_.end(), [&](const auto& f) { return f->hasData(p, t); });
+}
+
+std::optional<std::vector<double>> SumField::timeBreakpoints(double t0, double t1) const {
+  std::vector<double> all;
+  for (const auto& part : parts_) {
+    const auto b = part->timeBreakpoints(t0, t1);
+    if (!b) return std::nullopt;
+    all.insert(all.end(), b->begin(), b->end());
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
 }
 
 double SumField::integrationStep() const {

@@ -129,6 +129,20 @@ GridCurrentField::GridCurrentField(CurrentGrid grid, GridFrame frame) : grid_(st
   dy_ = regularStep(grid_.y);
   dt_ = regularStep(grid_.t);
   step_ = cellStepMetres(grid_, frame_);
+  const std::size_t per_step = grid_.x.size() * grid_.y.size();
+  for (std::size_t i = per_step; i < n && mask_fixed_; ++i) {
+    const bool land = std::isnan(grid_.u[i]) || std::isnan(grid_.v[i]);
+    const bool land_before = std::isnan(grid_.u[i - per_step]) || std::isnan(grid_.v[i - per_step]);
+    mask_fixed_ = land == land_before;
+  }
+}
+
+std::optional<std::vector<double>> GridCurrentField::timeBreakpoints(double t0, double t1) const {
+  if (!mask_fixed_) return std::nullopt;
+  std::vector<double> inside;
+  for (double t : grid_.t)
+    if (t > t0 && t < t1) inside.push_back(t);
+  return inside;
 }
 
 GridCurrentField::Sample GridCurrentField::sample(Vec2 p, double t) const {

@@ -162,9 +162,20 @@ SpeedBound speedBound(const Scenario& s, double t0, double horizon_limit) {
   double cmax = strongestCurrent(f, s.bounds, extent / 100.0, t0).speed;
   if (f.timeVarying()) {
     // Sampled over the voyage horizon: the bound is then as good as the sampling (documented).
+    // A field linear in time between breakpoints (a gridded one) peaks at one of them or at an
+    // end: the same bound from a few samples instead of one every 2.5 s (6000 over a 4 h
+    // horizon, 0.7 s of every plan on the archipelago).
     const double horizon = std::max(60.0, horizon_limit);
-    for (double t = t0; t <= t0 + horizon; t += 2.5)
-      cmax = std::max(cmax, strongestCurrent(f, s.bounds, extent / 40.0, t).speed);
+    const double last = t0 + 2.5 * std::floor(horizon / 2.5);  // the 2.5 s sampling's last instant
+    std::vector<double> times;
+    if (const auto breaks = f.timeBreakpoints(t0, last)) {
+      times = {t0};
+      times.insert(times.end(), breaks->begin(), breaks->end());
+      times.push_back(last);
+    } else {
+      for (double t = t0; t <= t0 + horizon; t += 2.5) times.push_back(t);
+    }
+    for (double t : times) cmax = std::max(cmax, strongestCurrent(f, s.bounds, extent / 40.0, t).speed);
   }
   return {cmax, s.vessel.speed + 1.1 * cmax};
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "usvplan/core/vec2.hpp"
@@ -26,6 +27,16 @@ class CurrentField {
   /// that does not vary in space says +inf (one sub-leg per leg is exact).
   virtual double integrationStep() const { return kDefaultIntegrationStep; }
   static constexpr double kDefaultIntegrationStep = 2.0;  ///< m
+  /// The times in (t0, t1) where the field's time dependence changes slope, when between them
+  /// the velocity at every point is linear in t (a gridded field interpolates linearly between
+  /// its time steps). |v| is then convex between breakpoints, so its largest value over
+  /// [t0, t1] at a point is at t0, t1 or a breakpoint: the planners' speed bound samples only
+  /// those (global/grid.cpp). nullopt when the field is not piecewise linear in time (the
+  /// eddies of scene 3); empty when it does not vary in time.
+  virtual std::optional<std::vector<double>> timeBreakpoints(double /*t0*/, double /*t1*/) const {
+    if (timeVarying()) return std::nullopt;
+    return std::vector<double>{};
+  }
 };
 
 /// How an eddy turns eq. 1's coefficients into a velocity; see docs/paper-notes.md.
@@ -89,6 +100,9 @@ class SumField final : public CurrentField {
   bool timeVarying() const override;
   bool hasData(Vec2 p, double t) const override;
   double integrationStep() const override;  ///< the finest of the parts'
+  /// The union of the parts' (a sum of piecewise linear functions is piecewise linear); nullopt
+  /// when a part has none.
+  std::optional<std::vector<double>> timeBreakpoints(double t0, double t1) const override;
 
  private:
   std::vector<std::shared_ptr<const CurrentField>> parts_;

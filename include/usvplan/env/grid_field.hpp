@@ -81,6 +81,9 @@ class GridCurrentField final : public CurrentField {
   /// data is smooth within a cell, and a 70 km route in 2 m sub-legs costs the planners
   /// ~35 000 lookups per path (docs/real-data.md).
   double integrationStep() const override { return step_; }
+  /// Its time steps inside (t0, t1), when every step has the same land mask (the interpolation
+  /// is then linear in t between steps); nullopt when the mask changes from step to step.
+  std::optional<std::vector<double>> timeBreakpoints(double t0, double t1) const override;
 
   const CurrentGrid& grid() const { return grid_; }
   const GridFrame& frame() const { return frame_; }
@@ -99,6 +102,7 @@ class GridCurrentField final : public CurrentField {
   // finds its cell by division instead of a binary search.
   double dx_{0}, dy_{0}, dt_{0};
   double step_{kDefaultIntegrationStep};
+  bool mask_fixed_{true};  ///< every time step has data at the same nodes
 };
 
 }  // namespace usvplan
