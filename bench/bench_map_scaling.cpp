@@ -163,8 +163,9 @@ void writeSvg(const fs::path& file, const std::vector<Point>& pts) {
                            std::string(st) == "chart" ? " stroke-dasharray=\"5,3\"" : "");
       }
       const double k = slope(pts, by_vertices ? "chart" : "map", kMeasures[m], by_vertices);
+      const std::string label = kMeasures[m] == "simulate" ? "simulate, per simulated s" : kMeasures[m];
       out << fmt::format("<text x=\"{}\" y=\"{}\" fill=\"{}\">{} (k = {})</text>\n", ox + 8, T + 16 + 15 * static_cast<int>(m),
-                         colours[m], kMeasures[m], std::isfinite(k) ? fmt::format("{:.2f}", k) : "-");
+                         colours[m], label, std::isfinite(k) ? fmt::format("{:.2f}", k) : "-");
     }
   }
   out << fmt::format("<text x=\"{}\" y=\"{}\">exponent k of CPU ~ x^k; right panel: solid = study A (the map grows), dashed = "
