@@ -397,6 +397,14 @@ TEST(HeadingTerm, ALoopIsNotOnCourse) {
   const Candidate port = arcRollout(north, (kPi / 6) / 10.0, 10.0);
   const double wanted = kPi / 4;
   EXPECT_NEAR(endCourseErrorAlongTheTurn(port, port.end().heading, wanted), angleDiff(port.end().heading, wanted), 1e-9);
+  // A wanted course abaft the beam: turning round either way reaches it (170 deg to port is the
+  // short way; 190 deg to starboard, the other way, counts as well).
+  const double astern = north + 170.0 * kPi / 180.0;
+  const Candidate round_to_starboard = arcRollout(north, -(190.0 * kPi / 180.0) / 40.0, 40.0);
+  EXPECT_NEAR(endCourseErrorAlongTheTurn(round_to_starboard, round_to_starboard.end().heading, astern), 0.0, 1e-9);
+  // Ahead of the beam only the short way: 300 deg to starboard for a course 60 deg to port is off.
+  const Candidate long_way = arcRollout(north, -(300.0 * kPi / 180.0) / 40.0, 40.0);
+  EXPECT_NEAR(std::abs(endCourseErrorAlongTheTurn(long_way, long_way.end().heading, north + kPi / 3)), kTwoPi, 1e-9);
 }
 
 }  // namespace

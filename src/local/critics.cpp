@@ -70,14 +70,21 @@ double HeadingCritic::score(const Candidate& c) const {
 // wrapped. A rollout long enough to turn a full circle (a 40 s horizon at 0.3 rad/s turns 12
 // rad) then scores its loop as the error it is, instead of π for ending where it began:
 // wrapped, loops tied with holding course and the vessel wove and circled behind a slower ship
-// on the coast demo. Within half a turn of the present heading both readings agree.
+// on the coast demo. Within half a turn of the present heading both readings agree. A wanted
+// course abaft the beam counts either way round (imazu-10: turning round to starboard, away from
+// a ship alongside to port, scored 2 pi off with the short way only, and the vessel sailed on).
 double endCourseErrorAlongTheTurn(const Candidate& c, double course, double wanted) {
   const VesselState& start = c.states.front();
   double turned = 0.0;  // unwrapped heading change over the rollout (each step is far below pi)
   for (std::size_t k = 1; k < c.states.size(); ++k) turned += angleDiff(c.states[k].heading, c.states[k - 1].heading);
   const double crab = angleDiff(course, c.end().heading);  // course over ground vs heading at the end
   const double needed = angleDiff(wanted, start.heading);  // the shorter turn to the wanted course
-  return turned + crab - needed;
+  const double error = turned + crab - needed;
+  // A wanted course abaft the beam may be reached turning either way (a ship blocked on one side
+  // turns round the other); one ahead of the beam only the short way, so a loop stays an error.
+  if (std::abs(needed) <= kPi / 2) return error;
+  const double other_way = turned + crab - (needed - std::copysign(kTwoPi, needed));
+  return std::abs(other_way) < std::abs(error) ? other_way : error;
 }
 
 double VelocityCritic::score(const Candidate& c) const { return std::max(0.0, c.cmd.u); }

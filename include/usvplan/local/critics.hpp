@@ -74,7 +74,9 @@ class WeightedCritic : public Critic {
 /// turning circle does not fit around the goal orbit it for ever at the turning radius.
 /// The heading term's error (rad, signed): the course over ground `course` at the rollout's end
 /// against the `wanted` course, counted along the turn the rollout makes from its first heading
-/// (a full circle is an error of 2 pi, not 0). H = max(0, pi - |error|).
+/// (a full circle is an error of 2 pi, not 0). A wanted course abaft the beam (more than pi/2 from
+/// the first heading) may be reached turning either way: the smaller error of the two counts.
+/// H = max(0, pi - |error|).
 double endCourseErrorAlongTheTurn(const Candidate& c, double course, double wanted);
 
 class HeadingCritic final : public WeightedCritic {
