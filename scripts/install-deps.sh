@@ -35,8 +35,9 @@ BUILD_PACKAGES=(
   # group, with OMPL, so that the CLI `make run` builds is the very build `make test` tests.
   libgdal-dev
   # GSHHG coastlines through GMT's C API (coastlines: [{gshhg: full}]; USVPLAN_WITH_GMT=AUTO uses
-  # it when present). The data are separate packages (gmt-gshhg-*, in the test group below).
-  libgmt-dev
+  # it when present), and GSHHG at full resolution, which the coast demo and the archipelago
+  # voyage read (41 MB); the other resolutions are in the test group below
+  libgmt-dev gmt-gshhg-full
   # OMPL peer planners (USVPLAN_WITH_OMPL, on by default)
   libompl-dev
   # live mode: gpsd's client library, which `usvplan live` reads gpsd with (USVPLAN_WITH_GPSD=AUTO
@@ -50,9 +51,9 @@ TEST_PACKAGES=(
   # real data: ncgen writes NetCDF files (scripts/make-*.py), GDAL's tools beside the S-57
   # path, the GSHHS coast of scenarios/demo-coast (a test reads it; the demo has a fallback)
   netcdf-bin gdal-bin python-cartopy-data
-  # GSHHG at full resolution (the coast demo, the archipelago voyage) and at low/intermediate/
-  # crude; gmt for `gmt select`, the independent land/water test of tests/test_gshhg.cpp
-  gmt gmt-gshhg-full gmt-gshhg-low
+  # GSHHG at low/intermediate/crude resolution, and gmt for `gmt select`, the independent
+  # land/water test of tests/test_gshhg.cpp
+  gmt gmt-gshhg-low
   # sanitizers and fuzzing (clang's libFuzzer and sanitizer runtimes)
   clang libclang-rt-14-dev
   # Python module and its tests
