@@ -71,15 +71,9 @@ std::string region(const GeoBox& w) {
   return fmt::format("-R{:.10f}/{:.10f}/{:.10f}/{:.10f}", w.lo_lon, w.hi_lon, w.lo_lat, w.hi_lat);
 }
 
-/// `--DIR_GSHHG=...` when USVPLAN_GSHHG_DIR overrides GMT's own setting (tests, odd installs).
-std::string gshhgDirOption() {
-  const char* dir = std::getenv("USVPLAN_GSHHG_DIR");
-  return dir != nullptr && *dir != '\0' ? fmt::format(" --DIR_GSHHG={}", dir) : std::string{};
-}
-
 /// GSHHG has no shoreline inside a window that is all land or all sea: ask GMT which one the
 /// window's centre is (gmtselect keeps a point on land).
-bool centreIsLand(Reading& rd, GmtSession& gmt, char resolution, const GeoBox& w) {
+bool centreIsLand(Reading& rd, GmtSession& gmt, char resolution, const GeoBox& w, const std::string& dir) {
   uint64_t dim[4] = {1, 1, 1, 2};  // tables, segments, rows, columns
   auto* point = static_cast<GMT_DATASET*>(
       GMT_Create_Data(gmt.api(), GMT_IS_DATASET, GMT_IS_POINT, GMT_CONTAINER_AND_DATA, dim, nullptr, nullptr, 0, 0, nullptr));
@@ -89,7 +83,7 @@ bool centreIsLand(Reading& rd, GmtSession& gmt, char resolution, const GeoBox& w
   point->table[0]->segment[0]->n_rows = 1;
   const std::string in = gmt.inputFile(GMT_IS_POINT, point), out = gmt.outputFile(GMT_IS_POINT);
   if (in.empty() || out.empty()) rd.fail("gshhg", fmt::format("GMT cannot open a virtual file: {}", gmt.messages()));
-  std::string args = fmt::format("{} -D{} -Ns/k {} ->{}{}", in, resolution, region(w), out, gshhgDirOption());
+  std::string args = fmt::format("{} -D{} -Ns/k {} ->{} --DIR_GSHHG={}", in, resolution, region(w), out, dir);
   if (GMT_Call_Module(gmt.api(), "select", GMT_MODULE_CMD, args.data()) != GMT_NOERROR)
     rd.fail("gshhg", fmt::format("GMT's select failed: {}", gmt.messages()));
   const auto* kept = static_cast<GMT_DATASET*>(GMT_Read_VirtualFile(gmt.api(), out.c_str()));
@@ -108,7 +102,8 @@ void readGshhg(Reading& rd, const GshhgRequest& request, const GeoBox& window) {
   GmtSession gmt;
   if (gmt.api() == nullptr) rd.fail("gshhg", fmt::format("GMT would not start a session: {}", gmt.messages()));
 
-  // The data: GMT's DIR_GSHHG (Debian: /usr/share/gmt-gshhg), one file per resolution.
+  // The data: GMT's DIR_GSHHG (Debian: /usr/share/gmt-gshhg), one file per resolution, unless
+  // USVPLAN_GSHHG_DIR says otherwise (tests, odd installs). Every module call is told the folder.
   std::string dir;
   if (const char* env = std::getenv("USVPLAN_GSHHG_DIR"); env != nullptr && *env != '\0') {
     dir = env;
@@ -123,8 +118,8 @@ void readGshhg(Reading& rd, const GshhgRequest& request, const GeoBox& window) {
 
   const std::string out = gmt.outputFile(GMT_IS_LINE);
   if (out.empty()) rd.fail("gshhg", fmt::format("GMT cannot open a virtual file: {}", gmt.messages()));
-  std::string args = fmt::format("{} -D{} -M -W -A0/1/{} ->{}{}", region(window), request.letter, request.max_level, out,
-                                 gshhgDirOption());
+  std::string args = fmt::format("{} -D{} -M -W -A0/1/{} ->{} --DIR_GSHHG={}", region(window), request.letter,
+                                 request.max_level, out, dir);
   if (GMT_Call_Module(gmt.api(), "coast", GMT_MODULE_CMD, args.data()) != GMT_NOERROR)
     rd.fail("gshhg", fmt::format("GMT's coast failed: {}", gmt.messages()));
   const auto* shores = static_cast<GMT_DATASET*>(GMT_Read_VirtualFile(gmt.api(), out.c_str()));
@@ -157,7 +152,7 @@ void readGshhg(Reading& rd, const GshhgRequest& request, const GeoBox& window) {
       rd.polygons.push_back({a.rings[i], 0, fmt::format("GSHHG level {} ring {}", level, i), level});
     rings += a.rings.size();
   }
-  if (pieces == 0 && centreIsLand(rd, gmt, request.letter, window)) {
+  if (pieces == 0 && centreIsLand(rd, gmt, request.letter, window, dir)) {
     rd.polygons.push_back({{{window.lo_lon, window.lo_lat}, {window.hi_lon, window.lo_lat}, {window.hi_lon, window.hi_lat},
                             {window.lo_lon, window.hi_lat}},
                            0,

@@ -2,6 +2,8 @@
 
 #include <polyclipping/clipper.hpp>
 
+#include "usvplan/env/obstacles.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,14 +15,8 @@ namespace usvplan {
 
 namespace {
 
-double signedArea(const ShoreRing& r) {
-  double a = 0.0;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) a += r[j].cross(r[i]);
-  return 0.5 * a;
-}
-
 void makeCounterClockwise(ShoreRing& r) {
-  if (signedArea(r) < 0.0) std::reverse(r.begin(), r.end());
+  if (polygonArea(r) < 0.0) std::reverse(r.begin(), r.end());
 }
 
 /// Position along the box's edge, counter-clockwise from the lower-left corner (bottom edge
