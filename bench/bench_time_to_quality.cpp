@@ -12,8 +12,11 @@
 //
 // usage: bench_time_to_quality [--seeds N] [--max-iterations N] [--planners a,b,...] [--scenes DIR]
 //                              [--pair sx,sy,gx,gy] [--scenario FILE] [--bars 5,2,1]
+//                              [--variant LABEL=PLANNER:key=value,key=value ...]
 //   --scenario: plan FILE's voyage instead of scene 1's (the archipelago: docs/real-data.md)
 //   --bars:     the gaps to time, in percent of the reference's sailing time (default 5,2)
+//   --variant:  one more row: PLANNER with these planner parameters over the scenario's (e.g.
+//               the quick astar-time of docs/global-planners-grid.md); repeatable
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +37,7 @@
 #include "usvplan/core/rng.hpp"
 #include "usvplan/global/planner.hpp"
 #include "usvplan/data/scenario_loader.hpp"
+#include "usvplan/sim/parameter_catalog.hpp"
 #include "usvplan/sim/simulator.hpp"
 
 namespace {
@@ -51,6 +55,11 @@ struct Options {
   std::optional<std::pair<Vec2, Vec2>> pair;
   std::optional<fs::path> scenario;
   std::vector<double> bars{0.05, 0.02};  ///< fractions, largest first
+  struct Variant {
+    std::string label, planner;
+    std::vector<std::pair<std::string, double>> params;
+  };
+  std::vector<Variant> variants;
 };
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -80,7 +89,23 @@ Options parse(int argc, char** argv) {
       std::sort(o.bars.rbegin(), o.bars.rend());
       if (o.bars.empty() || o.bars.back() <= 0.0) throw InputError("", "--bars", "expected positive percentages, e.g. 5,2,1");
     }
-    else if (a == "--pair") {
+    else if (a == "--variant") {
+      const std::string v = value();
+      const auto eq = v.find('='), colon = v.find(':');
+      if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+        throw InputError("", "--variant", "expected LABEL=PLANNER:key=value,key=value, got '" + v + "'");
+      Options::Variant var{v.substr(0, eq), v.substr(eq + 1, colon - eq - 1), {}};
+      for (const std::string& kv : split(v.substr(colon + 1), ',')) {
+        const auto k = kv.find('=');
+        const std::string key = kv.substr(0, k);
+        const ParamInfo* info = findParameter(key);
+        if (k == std::string::npos || !info) throw InputError("", "--variant", "unknown planner parameter '" + key + "'");
+        const double x = std::stod(kv.substr(k + 1));
+        if (const std::string why = paramProblem(*info, x); !why.empty()) throw InputError("", "--variant", key + ": " + why);
+        var.params.emplace_back(key, x);
+      }
+      o.variants.push_back(std::move(var));
+    } else if (a == "--pair") {
       const auto v = split(value(), ',');
       if (v.size() != 4) throw InputError("", "--pair", "expected sx,sy,gx,gy");
       o.pair = std::make_pair(Vec2{std::stod(v[0]), std::stod(v[1])}, Vec2{std::stod(v[2]), std::stod(v[3])});
@@ -155,12 +180,18 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
 
     std::map<std::string, PlannerSummary> summaries;
-    for (const std::string& name : o.planners) {
+    std::vector<Options::Variant> rows;
+    for (const std::string& name : o.planners) rows.push_back({name, name, {}});
+    rows.insert(rows.end(), o.variants.begin(), o.variants.end());
+    for (const Options::Variant& row : rows) {
+      const std::string& name = row.label;
       PlannerSummary sum;
       sum.name = name;
       sum.per_seed.resize(nbars);
-      auto planner = makeGlobalPlanner(name, scene.params);
-      if (bench::deterministicPlanner(name)) {
+      ParamValues params = scene.params;
+      for (const auto& [key, x] : row.params) params.set(key, x);
+      auto planner = makeGlobalPlanner(row.planner, params);
+      if (bench::deterministicPlanner(row.planner)) {
         Rng rng(1);
         const PlanResult r = planner->plan(request, rng);
         const double gap = r.feasible ? r.sailing_time / ref.sailing_time - 1.0 : kInf;

@@ -356,6 +356,60 @@ TEST_F(GridSceneOne, ReferenceStatesItsDiscretisationError) {
   EXPECT_LT(extra(r, "polished_spread"), 0.01);
 }
 
+TEST_F(GridSceneOne, QuickAStarTimeIsWithinOnePercentOnACoarseLatticeAndAShortPolish) {
+  // docs/global-planners-grid.md, "Quick astar-time": a 20 m lattice of its own, one polish level
+  // and 1 m steps. The recommended planner of bench_time_to_quality's scene-1 and archipelago rows.
+  ParamValues quick = params();
+  quick.set("time_resolution", 20.0);
+  quick.set("polish_levels", 1.0);
+  quick.set("polish_min_step", 1.0);
+  const PlanResult q = run("astar-time", *scene_, quick);
+  const PlanResult& fine = result("astar-time");
+  expectValidPath(q, *scene_);
+  EXPECT_LE(q.sailing_time, result("reference").sailing_time * 1.01);
+  EXPECT_GE(q.sailing_time, fine.sailing_time);  // the default's finer lattice and polish do better
+  // 16x fewer cells, fewer sweeps: that is where the time goes.
+  EXPECT_LT(q.iterations * 8, fine.iterations);
+  EXPECT_LT(extra(q, "polish_sweeps"), extra(fine, "polish_sweeps"));
+  // time_resolution 0 (the default) is grid_resolution: the same plan as without the key.
+  ParamValues same = params();
+  same.set("time_resolution", 0.0);
+  EXPECT_EQ(run("astar-time", *scene_, same).path, fine.path);
+  // A lattice too fine to hold is refused under the key that made it.
+  ParamValues absurd = params();
+  absurd.set("time_resolution", 0.1);
+  try {
+    run("astar-time", *scene_, absurd);
+    ADD_FAILURE() << "a 0.1 m lattice over scene 1 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.time_resolution"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RoutePolish, ALongZigZagInATimeVaryingCurrentIsPulledStraight) {
+  // 2 km of 100 zig-zag legs in a current that strengthens with time: every accepted move
+  // re-times the rest of the route lazily (route_polisher.hpp), and vertices that found no move
+  // are re-tried only when a neighbour moved. Both must still pull the route straight.
+  class Rising final : public CurrentField {
+   public:
+    Vec2 at(Vec2, double t) const override { return {0.5 + 0.002 * t, 0.0}; }
+    bool timeVarying() const override { return true; }
+  };
+  const Scenario s = openWater({0, -200}, {2100, 200}, std::make_shared<Rising>(), {50, 0}, {2050, 0});
+  std::vector<Vec2> zigzag;
+  for (int i = 0; i <= 100; ++i) zigzag.push_back({50.0 + 20.0 * i, (i % 2 == 0 || i == 100) ? 0.0 : 30.0});
+  const PlanRequest req = PlanRequest::fromScenario(s);
+  detail::PolishOptions opt;
+  opt.initial_step = 8.0;
+  detail::PolishReport report;
+  const std::vector<Vec2> out = detail::polishRoute(req, zigzag, opt, report);
+  const double straight = legTime(*s.current, {50, 0}, {2050, 0}, 10.0, 0.0);
+  EXPECT_NEAR(report.time_after, pathTime(*s.current, out, 10.0, 0.0), 1e-9);
+  EXPECT_LT(report.time_after, report.time_before);
+  EXPECT_NEAR(report.time_after, straight, 1e-3 * straight);
+  for (const Vec2& p : out) EXPECT_LT(std::abs(p.y), 1.0) << p.x;
+}
+
 TEST_F(GridSceneOne, PlansAreBitForBitReproducible) {
   for (const char* name : kGridPlanners) {
     const PlanResult again = run(name, *scene_, params());

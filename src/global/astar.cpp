@@ -112,8 +112,11 @@ class AStarTimePlanner final : public GridPlanner {
     PlanResult r = namedResult();
     if (settledWithoutSearch(r, req)) return r;
     const Scenario& s = *req.scenario;
-    const double h = params_.grid_resolution;
-    Lattice lattice(s, h, req.t0, "planner.grid_resolution");
+    // A lattice of its own when time_resolution is set: the polish below places the route
+    // within a cell, so astar-time needs a far coarser lattice than the paper's astar.
+    const bool own_cell = params_.time_resolution > 0.0;
+    const double h = own_cell ? params_.time_resolution : params_.grid_resolution;
+    Lattice lattice(s, h, req.t0, own_cell ? "planner.time_resolution" : "planner.grid_resolution");
     const SpeedBound bound = speedBound(s, req.t0, req.horizon);
     SearchSpec spec;
     // Moves priced with one sub-leg per cell (or the field's step, when coarser): the lattice
@@ -124,12 +127,14 @@ class AStarTimePlanner final : public GridPlanner {
     spec.heuristic_speed = bound.heuristic_speed;
     const SearchOutcome o = searchLattice(r, req, lattice, std::move(spec), clock);
     if (!o.found()) return r;
-    // Polish: vertex spacing 40 m then 20 m, first step h / 2 (a lattice route is within about
-    // half a cell of its continuous optimum where it is straight).
+    // Polish: vertex spacing 40 m then 20 m (polish_levels 1: 40 m only), first step h / 2 (a
+    // lattice route is within about half a cell of its continuous optimum where it is
+    // straight), down to polish_min_step (0.1 m: finer steps bought < 1e-4 of the time for 2/3
+    // of astar-time's compute). docs/global-planners-grid.md, "Quick astar-time".
     PolishOptions opt;
-    opt.leg_levels = {40.0, 20.0};
+    opt.leg_levels = params_.polish_levels >= 2 ? std::vector<double>{40.0, 20.0} : std::vector<double>{40.0};
     opt.initial_step = 0.5 * h;
-    opt.min_step = 0.1;  // m: finer steps bought < 1e-4 of the time for 2/3 of astar-time's compute
+    opt.min_step = params_.polish_min_step;
 
     PolishReport pr;
     std::vector<Vec2> route = polishRoute(req, o.path, opt, pr, &clock);

@@ -16,6 +16,9 @@ constexpr std::array<Vec2, 8> kCompass = {Vec2{1, 0},         Vec2{0, 1},       
                                           Vec2{kDiag, kDiag}, Vec2{-kDiag, kDiag}, Vec2{-kDiag, -kDiag}, Vec2{kDiag, -kDiag}};
 /// s: smaller "improvements" of a vertex sweep are rounding.
 constexpr double kGain = 1e-9;
+/// s: a shift of the departure clock below which a vertex sweep does not re-try a vertex that
+/// found no move (a gridded current changes over hours, eq. 1's scene-3 eddies every period).
+constexpr double kRetryShift = 1e-3;
 
 }  // namespace
 
@@ -36,21 +39,29 @@ double RoutePolisher::total() const { return pathTime(field_, route_, speed_, t0
 
 void RoutePolisher::recomputeFrom(std::size_t k) {
   arrive_.resize(route_.size(), t0_);
-  if (k == 0 && !arrive_.empty()) arrive_[0] = t0_;
-  for (std::size_t j = k; j + 1 < route_.size(); ++j) arrive_[j + 1] = arrive_[j] + leg(route_[j], route_[j + 1], arrive_[j]);
+  if (!arrive_.empty()) arrive_[0] = t0_;
+  timed_ = std::min(timed_, k);
 }
 
-double RoutePolisher::baseline(std::size_t i) const { return varying_ ? arrive_[i + 1] : arrive_.back() - t0_; }
+double RoutePolisher::arrival(std::size_t j) {
+  // The same recurrence, in the same order, as an eager re-timing: the values are identical.
+  for (; timed_ < j; ++timed_) arrive_[timed_ + 1] = arrive_[timed_] + leg(route_[timed_], route_[timed_ + 1], arrive_[timed_]);
+  return arrive_[j];
+}
 
-double RoutePolisher::with(std::size_t i, Vec2 q) const {
-  const double t1 = arrive_[i - 1] + leg(route_[i - 1], q, arrive_[i - 1]);
+double RoutePolisher::baseline(std::size_t i) { return varying_ ? arrival(i + 1) : arrival(route_.size() - 1) - t0_; }
+
+double RoutePolisher::with(std::size_t i, Vec2 q) {
+  const double t0 = arrival(i - 1);
+  const double t1 = t0 + leg(route_[i - 1], q, t0);
   const double t2 = t1 + leg(q, route_[i + 1], t1);
-  return varying_ ? t2 : (arrive_.back() - t0_) + (t2 - arrive_[i + 1]);
+  return varying_ ? t2 : (arrival(route_.size() - 1) - t0_) + (t2 - arrival(i + 1));
 }
 
-double RoutePolisher::without(std::size_t i) const {
-  const double t2 = arrive_[i - 1] + leg(route_[i - 1], route_[i + 1], arrive_[i - 1]);
-  return varying_ ? t2 : (arrive_.back() - t0_) + (t2 - arrive_[i + 1]);
+double RoutePolisher::without(std::size_t i) {
+  const double t0 = arrival(i - 1);
+  const double t2 = t0 + leg(route_[i - 1], route_[i + 1], t0);
+  return varying_ ? t2 : (arrival(route_.size() - 1) - t0_) + (t2 - arrival(i + 1));
 }
 
 void RoutePolisher::dropUseless() {
@@ -104,10 +115,27 @@ void RoutePolisher::shortcut() {
 
 std::uint64_t RoutePolisher::sweepVertices(double step, double min_step, int max_sweeps, int& sweeps,
                                            const std::function<bool()>& out_of_time) {
+  // Active set: a vertex that found no paying move at this step is tried again only once it or
+  // a neighbour has moved, or (time-varying field) the clock at its predecessor has shifted by
+  // more than kRetryShift since. Its trial would otherwise repeat with the same legs and so the
+  // same outcome; without this, the late sweeps of a long route re-try every vertex to move a few.
+  constexpr std::uint64_t kNever = ~std::uint64_t{0};
   std::uint64_t moves = 0;
+  std::vector<std::uint64_t> moved_at, failed_at;  // move counter when vertex i last moved / failed
+  std::vector<double> failed_clock;                // arrival at i - 1 when it failed
+  auto reset = [&] {
+    moved_at.assign(route_.size(), 0);
+    failed_at.assign(route_.size(), kNever);
+    failed_clock.assign(route_.size(), 0.0);
+  };
+  reset();
   while (step >= min_step && sweeps < max_sweeps && !out_of_time()) {
     bool improved = false;
-    for (std::size_t i = 1; i + 1 < route_.size(); ++i)
+    for (std::size_t i = 1; i + 1 < route_.size(); ++i) {
+      if (failed_at[i] != kNever && std::max({moved_at[i - 1], moved_at[i], moved_at[i + 1]}) < failed_at[i] &&
+          (!varying_ || std::abs(arrival(i - 1) - failed_clock[i]) <= kRetryShift))
+        continue;
+      bool moved = false;
       for (const Vec2& d : kCompass)
         for (;;) {  // keep going while this direction pays
           const Vec2 q = route_[i] + d * step;
@@ -116,13 +144,23 @@ std::uint64_t RoutePolisher::sweepVertices(double step, double min_step, int max
           if (!obstacles_.segmentFree(route_[i - 1], q) || !obstacles_.segmentFree(q, route_[i + 1])) break;
           route_[i] = q;
           recomputeFrom(i - 1);
-          improved = true;
+          moved = true;
           ++moves;
         }
+      if (moved) {
+        improved = true;
+        moved_at[i] = moves;
+        failed_at[i] = kNever;
+      } else {
+        failed_at[i] = moves + 1;  // later than every move so far, earlier than the next
+        failed_clock[i] = arrival(i - 1);
+      }
+    }
     ++sweeps;
     if (!improved) {
       dropUseless();
       step *= 0.5;
+      reset();
     }
   }
   return moves;
@@ -132,6 +170,7 @@ void RoutePolisher::bendStretches(std::size_t stride, double h0, double h_min, c
   const std::size_t last = route_.size() - 1;
   if (last < 2) return;
   recomputeFrom(0);
+  arrival(last);
   for (std::size_t c = std::min(stride, last - 1); c < last; c += stride) {
     if (out_of_time()) return;
     const std::size_t lo = c >= stride ? c - stride : 0, hi = std::min(c + stride, last);
@@ -173,7 +212,8 @@ void RoutePolisher::bendStretches(std::size_t stride, double h0, double h_min, c
     }
     std::copy(cur.begin(), cur.end(), route_.begin() + static_cast<std::ptrdiff_t>(lo));
     // The clock along the moved stretch: the next stretch starts inside it.
-    for (std::size_t i = lo; i < hi; ++i) arrive_[i + 1] = arrive_[i] + leg(route_[i], route_[i + 1], arrive_[i]);
+    recomputeFrom(lo);
+    arrival(hi);
   }
 }
 

@@ -49,14 +49,19 @@ class RoutePolisher {
 
  private:
   double leg(Vec2 a, Vec2 b, double t) const;
-  /// Arrival times from vertex k on (after route[k] moved, or a vertex was erased at k + 1).
+  /// Marks the arrival times from vertex k on stale (after route[k] moved, or a vertex was
+  /// erased at k + 1). They are recomputed lazily by arrival(): a sweep that moves vertex after
+  /// vertex re-times each leg once, not the whole remainder per move (O(n) legs per sweep, not
+  /// O(n^2): what made the polish 86 % of astar-time on the 92 km archipelago voyage).
   void recomputeFrom(std::size_t k);
+  /// The clock at vertex j, re-timing the stale legs before it.
+  double arrival(std::size_t j);
   /// What a move of vertex i is compared against: the arrival at i + 1 in a time-varying field
   /// (arriving earlier is better when the field is FIFO; re-timing the whole remainder per trial
   /// would cost O(n) legs), the total in a steady one (only two legs change).
-  double baseline(std::size_t i) const;
-  double with(std::size_t i, Vec2 q) const;
-  double without(std::size_t i) const;
+  double baseline(std::size_t i);
+  double with(std::size_t i, Vec2 q);
+  double without(std::size_t i);
 
   const CurrentField& field_;
   const ObstacleMap& obstacles_;
@@ -64,7 +69,8 @@ class RoutePolisher {
   double speed_, t0_;
   bool varying_;
   std::vector<Vec2>& route_;
-  std::vector<double> arrive_;  ///< clock at each vertex
+  std::vector<double> arrive_;  ///< clock at each vertex, current up to index timed_
+  std::size_t timed_{0};
 };
 
 /// The lattice planners' recipe: collinear vertices dropped, then for each entry of leg_levels
