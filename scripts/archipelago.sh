@@ -8,7 +8,7 @@
 #
 # Writes out/archipelago/plan.png (astar-time and coc-rrtstar through the channels),
 # out/archipelago/voyage.{json,png,html} (the voyage with the proposed local planner; the
-# replay page is about 18 MB). Regenerates the scenario's data first when a file is missing.
+# replay page is about 4 MB; docs/replay/archipelago-turku-uto.html is a copy). Regenerates the scenario's data first when a file is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}

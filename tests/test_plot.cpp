@@ -384,5 +384,52 @@ TEST(PlotReplay, TimeVaryingCurrentIsSnapshottedEveryFiveSeconds) {
   EXPECT_DOUBLE_EQ(c["times"][1].get<double>(), 5.0);
 }
 
+TEST(PlotReplay, ALongRunWithManyShipsAndADetailedShoreStaysSmall) {
+  // A 4000 s run with 30 ships and a 2000-vertex shore on a 40 km map: the ships are sampled
+  // sparser (at most 60 000 samples in all) and the outlines drawn to 1/5000 of the side (8 m).
+  Scenario s = smallScenario();
+  s.bounds = {{-20000, -20000}, {20000, 20000}};
+  s.goal = {{18000, 18000}, 10};
+  Polygon shore;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 2 * kPi * i / 2000.0;
+    const double r = 5000 + 200 * std::sin(7 * a) + 0.5 * std::sin(900 * a);  // 0.5 m ripples
+    shore.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  s.setIslands({shore}, 1.0);
+  s.ships.clear();
+  for (int k = 0; k < 30; ++k)
+    s.ships.push_back(Ship{"S" + std::to_string(k), 5.0, ShipTrack::constantVelocity({-15000.0 + 1000 * k, -15000}, {0, 5})});
+  SimResult r = simResult(s);
+  r.trajectory.back().t = 4000.0;  // the run's duration is its last sample's time
+  const fs::path file = tempFile("replay-long.html");
+  writeReplayHtml(s, r, file.string());
+  const auto d = replayJson(readAll(file));
+  const double dt = d["ships"][0]["dt"].get<double>();
+  EXPECT_NEAR(dt, 4000.0 * 30 / 60000.0, 1e-9);
+  std::size_t samples = 0;
+  for (const auto& ship : d["ships"]) samples += ship["x"].size();
+  EXPECT_LE(samples, 60000u + 30u);
+  EXPECT_NEAR(d["ships"][3]["y"][100].get<double>(), -15000 + 5 * 100 * dt, 1e-2);  // still the ship's track
+  // The shore: far fewer vertices, each on the real outline, and none of the shape lost.
+  const auto& drawn = d["islands"][0];
+  EXPECT_LT(drawn.size(), 1000u);
+  EXPECT_GT(drawn.size(), 20u);
+  std::vector<Vec2> line;
+  for (const auto& q : drawn) line.push_back({q[0].get<double>(), q[1].get<double>()});
+  double worst = 0.0;  // every real vertex within the detail of the drawn line
+  for (const Vec2& p : shore) {
+    double best = kInf;
+    for (std::size_t i = 1; i < line.size(); ++i) {
+      const Vec2 a = line[i - 1], ab = line[i] - a;
+      const double f = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, distance(p, a + ab * f));
+    }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LE(worst, 8.0 + 0.01);
+  EXPECT_GT(worst, 0.4);  // it was simplified, not copied
+}
+
 }  // namespace
 }  // namespace usvplan

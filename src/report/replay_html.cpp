@@ -2,6 +2,9 @@
 // is embedded as JSON (the template's data slot); the page needs no network.
 #include <fmt/format.h>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/linestring.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,8 +22,10 @@ namespace {
 using nlohmann::json;
 
 constexpr double kShipSampleDt = 0.5;      // s between embedded ship positions (linear between)
+constexpr double kMaxShipSamples = 60000;  // all ships together: a long voyage samples them sparser
+constexpr double kOutlineDetail = 1.0 / 5000.0;  // of the map's longer side (a fifth of a pixel on a 1000 px page)
 constexpr double kSnapshotPeriod = 5.0;    // s between current snapshots of a time-varying field
-constexpr int kMaxSnapshots = 400;         // longer runs space their snapshots further apart
+constexpr int kMaxSnapshots = 120;         // longer runs space their snapshots further apart
 constexpr int kCurrentGrid = 25;           // snapshot grid along the longer side
 
 /// Rounds to `digits` decimals (smaller file); non-finite values become JSON null.
@@ -37,6 +42,24 @@ json polyline(const std::vector<Vec2>& pts) {
   for (const auto& p : pts)
     if (p.finite()) a.push_back(point(p));
   return a;
+}
+
+/// An outline as drawn: Douglas–Peucker to `tolerance` m first. A full-resolution chart with a
+/// margin in metres (arcs round every vertex) is otherwise most of a replay page's size; on a
+/// 1 km scene the tolerance is 20 cm. The page draws the whole map, never zoomed.
+json drawnOutline(const std::vector<Vec2>& pts, double tolerance) {
+  namespace bg = boost::geometry;
+  using BPoint = bg::model::d2::point_xy<double>;
+  bg::model::linestring<BPoint> line, kept;
+  for (const auto& p : pts)
+    if (p.finite()) line.emplace_back(p.x, p.y);
+  if (line.size() < 4) return polyline(pts);
+  bg::simplify(line, kept, tolerance);
+  if (kept.size() < 3) return polyline(pts);  // an islet below the detail keeps its shape
+  std::vector<Vec2> out;
+  out.reserve(kept.size());
+  for (const BPoint& q : kept) out.push_back({q.x(), q.y()});
+  return polyline(out);
 }
 
 json currentSnapshots(const Scenario& s, double duration) {
@@ -98,14 +121,17 @@ json trackJson(const SimResult& r, double& sog_max) {
 
 json shipsJson(const Scenario& s, double duration) {
   json ships = json::array();
+  // 0.5 s between samples, or sparser when the ships would hold more than kMaxShipSamples in all
+  // (the archipelago's 20 ships over 9182 s: 1.6 s, 9.5 -> 2.9 MB of the page).
+  const double dt = std::max(kShipSampleDt, duration * static_cast<double>(s.ships.size()) / kMaxShipSamples);
   for (const auto& ship : s.ships) {
     json x = json::array(), y = json::array(), h = json::array();
-    for (const auto& smp : shipSamples(ship, duration, kShipSampleDt)) {
+    for (const auto& smp : shipSamples(ship, duration, dt)) {
       x.push_back(num(smp.position.x, 2));
       y.push_back(num(smp.position.y, 2));
       h.push_back(num(smp.heading, 4));
     }
-    ships.push_back({{"name", ship.name}, {"radius", num(ship.radius, 2)}, {"dt", kShipSampleDt},
+    ships.push_back({{"name", ship.name}, {"radius", num(ship.radius, 2)}, {"dt", dt},
                      {"x", x}, {"y", y}, {"heading", h}});
   }
   return ships;
@@ -120,10 +146,11 @@ json mapData(const Scenario& s, double duration) {
   d["description"] = s.description;
   d["duration"] = num(duration, 3);
   d["bounds"] = {{"min", point(s.bounds.min)}, {"max", point(s.bounds.max)}};
+  const double detail = kOutlineDetail * std::max(s.bounds.width(), s.bounds.height());
   d["islands"] = json::array();
-  for (const auto& p : s.islands.polygons()) d["islands"].push_back(polyline(p));
+  for (const auto& p : s.islands.polygons()) d["islands"].push_back(drawnOutline(p, detail));
   d["inflated"] = json::array();
-  for (const auto& p : s.inflated_islands.polygons()) d["inflated"].push_back(polyline(p));
+  for (const auto& p : s.inflated_islands.polygons()) d["inflated"].push_back(drawnOutline(p, detail));
   d["inflated_label"] = planningOutlineLabel(s.inflation, s.island_margins);
   d["start"] = {{"position", point(s.start.position)}, {"heading", num(s.start.heading, 4)}};
   d["goal"] = {{"position", point(s.goal.position)}, {"tolerance", num(s.goal.tolerance, 2)}};
