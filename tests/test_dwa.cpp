@@ -135,6 +135,36 @@ TEST(DwaRollout, WorksWithTheThreeDofModel) {
   EXPECT_GT(d.command.u, 0.0);
 }
 
+TEST(DwaRollout, TheThreeDofRolloutsCoarserStepPredictsTheSameTrackWithinAFewCentimetres) {
+  // dwa_model_step (0.05 s) against the model's own 0.01 s RK4: a full-rudder turn from 8 m/s and
+  // a stop, rolled out over the 6 s horizon in 0.25 s steps as the generator does.
+  Scenario s = openWater();
+  s.vessel.model.enabled = true;
+  const auto fine = makeVesselModel(s.vessel);
+  const auto coarse = fine->withIntegrationStep(0.05);
+  ASSERT_NE(coarse, nullptr);
+  EXPECT_EQ(fine->withIntegrationStep(0.005), nullptr);  // never finer than the truth
+  EXPECT_EQ(makeKinematicModel(s.vessel)->withIntegrationStep(0.05), nullptr);
+  for (const VesselCommand cmd : {VesselCommand{8.0, s.vessel.max_yaw_rate}, VesselCommand{0.0, -s.vessel.max_yaw_rate}}) {
+    VesselState a = ownAt({0, 0}, 0, 8), b = a;
+    double worst = 0.0;
+    for (int k = 0; k < 24; ++k) {
+      a = fine->step(a, cmd, {0.3, -0.2}, 0.25);
+      b = coarse->step(b, cmd, {0.3, -0.2}, 0.25);
+      worst = std::max(worst, distance(a.position, b.position));
+    }
+    EXPECT_LT(worst, 0.05) << "u " << cmd.u << ", r " << cmd.r;  // measured 1.1 and 1.9 cm: mostly the 20 Hz controller
+    EXPECT_GT(distance(a.position, {0, 0}), 5.0);  // it did move
+  }
+  // The planner decides alike with either step here.
+  auto p = makeLocalPlanner("proposed", s.params);
+  ParamValues own = s.params;
+  own.set("dwa_model_step", 0.0);
+  auto q = makeLocalPlanner("proposed", own);
+  const auto ctx = context(s, *fine, ownAt({0, 0}, 0, 8), {100, 50}, {{"TS1", 5, {150, 0}, {-5, 0}}});
+  EXPECT_EQ(p->decide(ctx).command.r, q->decide(ctx).command.r);
+}
+
 // ---------------------------------------------------------------- COLREGs in the planner
 
 TEST(DwaColregs, HeadOnTurnsToStarboard) {

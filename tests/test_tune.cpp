@@ -13,6 +13,7 @@
 #include "usvplan/core/error.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/sim/simulator.hpp"
+#include "usvplan/study/encounters.hpp"
 #include "usvplan/study/sweep.hpp"
 #include "usvplan/study/tune.hpp"
 
@@ -46,6 +47,7 @@ TuneOptions tinyTune(const std::string& params, std::uint64_t seed, int evaluati
   o.seed = seed;
   o.evaluations = evaluations;
   o.gen = smallGen();
+  o.generator = TuneGenerator::Crossings;
   o.eval = quickEval(2);
   return o;
 }
@@ -286,4 +288,101 @@ TEST(TuneObjective, TheComplianceJudgeReadsItsOwnThresholdsNeverThePlanners) {
   EXPECT_EQ(c.encounters[0].type, "none");
   // And the tuner refuses to tune the judge.
   EXPECT_THROW(study::tuneParam("judge_dcpa_safe"), InputError);
+}
+
+// ---------------------------------------------------------------- issue 20: tuning that generalises
+
+TEST(TuneOptimiser, GlobalAlgorithmsFindTheQuadraticsMinimumAndRepeatBySeed) {
+  const auto f = [](const std::vector<double>& x) { return 2.0 + (x[0] - 1.5) * (x[0] - 1.5) + 3 * (x[1] + 2) * (x[1] + 2); };
+  for (Algorithm a : {Algorithm::Crs2, Algorithm::Isres, Algorithm::Esch}) {
+    SCOPED_TRACE(algorithmName(a));
+    EXPECT_TRUE(globalAlgorithm(a));
+    const MinimiseResult r = minimise(f, {0, 0}, {-5, -5}, {5, 5}, 600, a, 0.25, 7);
+    EXPECT_LE(r.evaluations, 600);
+    // CRS2 refines locally; the evolutionary ones only get near (measured: ISRES < 0.05, ESCH 0.055 above the minimum).
+    EXPECT_NEAR(r.f, 2.0, a == Algorithm::Crs2 ? 1e-4 : a == Algorithm::Isres ? 0.05 : 0.1);
+    EXPECT_EQ(minimise(f, {0, 0}, {-5, -5}, {5, 5}, 600, a, 0.25, 7).history, r.history);  // same seed, same search
+    EXPECT_NE(minimise(f, {0, 0}, {-5, -5}, {5, 5}, 600, a, 0.25, 8).history, r.history);
+  }
+  EXPECT_FALSE(globalAlgorithm(Algorithm::NelderMead));
+  EXPECT_EQ(parseAlgorithm("crs2"), Algorithm::Crs2);
+  EXPECT_THROW(parseAlgorithm("cmaes"), InputError);
+}
+
+TEST(TuneScenarios, TheEncounterGeneratorsHeldOutSetIsTheBenchmarksAndTheThreeSetsAreDisjoint) {
+  TuneSetOptions o;  // the encounter benchmark's generator
+  const EncounterSets s = makeTuneSets(5, 3, 3, 4, o);
+  ASSERT_EQ(s.held_out_yaml.size(), 4u);
+  ASSERT_EQ(s.validation.size(), 3u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(s.held_out_yaml[i], encounterYaml(randomEncounter(5, i)));  // random-5-i
+  EXPECT_TRUE(sharedScenarios(s.training_yaml, s.held_out_yaml).empty());
+  EXPECT_TRUE(sharedScenarios(s.training_yaml, s.validation_yaml).empty());
+  EXPECT_TRUE(sharedScenarios(s.validation_yaml, s.held_out_yaml).empty());
+  EXPECT_FALSE(s.training[0].vessel.model.enabled);
+  EXPECT_FALSE(s.training[0].sensing.has_value());  // perfect sensing
+  // Realistic sensing and the 3-DOF model, as the benchmark's --sensing / --model set them.
+  o.realistic_sensing = true;
+  o.model_3dof = true;
+  const EncounterSets r = makeTuneSets(5, 1, 1, 1, o);
+  EXPECT_NE(r.held_out_yaml[0].find("sensing: {ais:"), std::string::npos);
+  EXPECT_TRUE(r.held_out[0].vessel.model.enabled);
+  EXPECT_EQ(makeTuneSets(5, 1, 1, 1, o).held_out_yaml, r.held_out_yaml);
+  EXPECT_EQ(parseGenerator("crossings"), TuneGenerator::Crossings);
+  EXPECT_THROW(parseGenerator("imazu"), InputError);
+  EXPECT_EQ(defaultTunePlanner(TuneGenerator::Encounters), "astar");
+  EXPECT_EQ(defaultTuneParamNames(TuneGenerator::Encounters).size(), 6u);  // not the COC-RRT* gains on open water
+}
+
+TEST(TuneGain, APairedBootstrapIntervalAroundTheMeanGain) {
+  const auto costs = [](std::vector<double> c) {
+    Evaluation e;
+    for (double x : c) e.outcomes.push_back(ScenarioOutcome{.cost = x});
+    return e;
+  };
+  // Every scenario 1 s faster: the gain is 1 s whatever is resampled.
+  const PairedGain same = pairedGain(costs({10, 20, 30, 40}), costs({9, 19, 29, 39}), 3);
+  EXPECT_DOUBLE_EQ(same.gain, 1.0);
+  EXPECT_DOUBLE_EQ(same.gain_lo, 1.0);
+  EXPECT_DOUBLE_EQ(same.gain_hi, 1.0);
+  EXPECT_DOUBLE_EQ(same.relative, 1.0 / 25.0);
+  EXPECT_EQ(same.better, 4);
+  EXPECT_EQ(same.worse, 0);
+  // Mixed: better on three, much worse on one; the interval spans zero and holds the mean.
+  const PairedGain mixed = pairedGain(costs({50, 50, 50, 50, 50, 50, 50, 50}), costs({48, 48, 48, 48, 48, 48, 48, 70}), 3);
+  EXPECT_DOUBLE_EQ(mixed.gain, (7 * 2.0 - 20.0) / 8.0);
+  EXPECT_LE(mixed.gain_lo, mixed.gain);
+  EXPECT_GE(mixed.gain_hi, mixed.gain);
+  EXPECT_LT(mixed.gain_lo, 0.0);
+  EXPECT_GT(mixed.gain_hi, 0.0);
+  EXPECT_EQ(mixed.better, 7);
+  EXPECT_EQ(mixed.worse, 1);
+  EXPECT_EQ(pairedGain(costs({50, 50, 50, 50, 50, 50, 50, 50}), costs({48, 48, 48, 48, 48, 48, 48, 70}), 3).gain_lo, mixed.gain_lo);
+  EXPECT_THROW(pairedGain(costs({1, 2}), costs({1}), 3), std::invalid_argument);
+}
+
+TEST(TuneEndToEnd, TheValidationSetNeverLetsAWorseSetThanTable3Through) {
+  TuneOptions o = tinyTune("heading_weight,velocity_weight", 6, 6);
+  o.validation = 2;
+  o.finalists = 2;
+  const TuneResult r = runTune(o);
+  ASSERT_FALSE(r.finalists.empty());
+  EXPECT_LE(r.finalists.size(), 3u);
+  EXPECT_EQ(r.finalists.front().values, r.defaults);  // Table 3 is always a finalist
+  EXPECT_DOUBLE_EQ(r.validation_default.objective, r.finalists.front().validation);
+  EXPECT_LE(r.validation_tuned.objective, r.validation_default.objective);
+  if (r.kept_default) {
+    EXPECT_EQ(r.tuned, r.defaults);
+    EXPECT_EQ(r.heldout_tuned.objective, r.heldout_default.objective);
+    EXPECT_DOUBLE_EQ(r.heldout_gain.gain, 0.0);
+  } else {
+    EXPECT_LT(r.validation_tuned.objective, r.validation_default.objective);
+    for (const Finalist& f : r.finalists)
+      if (f.values == r.tuned) {
+        EXPECT_GT(f.validation_gain_lo, 0.0);  // better with confidence
+      }
+  }
+  EXPECT_EQ(r.heldout_gain.n, 1);
+  EXPECT_NE(tuneReport(r, o).find("Held-out gain"), std::string::npos);
+  EXPECT_EQ(r.validation_yaml.size(), 2u);
+  EXPECT_TRUE(sharedScenarios(r.validation_yaml, r.held_out_yaml).empty());
 }

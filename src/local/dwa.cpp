@@ -62,7 +62,14 @@ TrajectoryGenerator::TrajectoryGenerator(const DwaParams& params) : params_(para
 TrajectoryGenerator::~TrajectoryGenerator() = default;
 
 const VesselModel& TrajectoryGenerator::modelFor(const LocalContext& ctx) {
-  if (ctx.model != nullptr) return *ctx.model;
+  if (ctx.model != nullptr) {
+    // Rollouts predict 6 s ahead to rank samples: the truth's fine RK4 step buys nothing there
+    // (docs/vessel-model.md, "Rollouts"), so they integrate at dwa_model_step.
+    // Made afresh each cycle (one small object): ctx.model may be another model next time.
+    if (params_.dwa_model_step <= 0.0) return *ctx.model;
+    prediction_model_ = ctx.model->withIntegrationStep(params_.dwa_model_step);
+    return prediction_model_ ? *prediction_model_ : *ctx.model;
+  }
   if (!fallback_model_) fallback_model_ = makeKinematicModel(ctx.scenario->vessel);
   return *fallback_model_;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -18,6 +19,7 @@
 #include "usvplan/core/rng.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/sim/simulator.hpp"
+#include "usvplan/study/encounters.hpp"
 #include "usvplan/study/sweep.hpp"
 
 namespace usvplan::study {
@@ -26,7 +28,14 @@ namespace {
 constexpr double kOwnSpeed = 10.0;  // m/s, Table 3's u
 constexpr double kInflation = 1.3;  // Table 3's E read as 1 + E = 1.3 (docs/scenario-format.md)
 
-const char* setName(ScenarioSet set) { return set == ScenarioSet::Training ? "train" : "heldout"; }
+const char* setName(ScenarioSet set) {
+  switch (set) {
+    case ScenarioSet::Training: return "train";
+    case ScenarioSet::HeldOut: return "heldout";
+    case ScenarioSet::Validation: return "validation";
+  }
+  return "?";
+}
 
 Vec2 polar(double r, double angle) { return {r * std::cos(angle), r * std::sin(angle)}; }
 
@@ -161,6 +170,61 @@ EncounterSets makeEncounterSets(std::uint64_t seed, int train, int test, const E
   return s;
 }
 
+TuneGenerator parseGenerator(const std::string& name) {
+  if (name == "encounters") return TuneGenerator::Encounters;
+  if (name == "crossings") return TuneGenerator::Crossings;
+  throw InputError("", "--generator", "unknown generator '" + name + "' (encounters, crossings)");
+}
+
+const char* generatorName(TuneGenerator g) { return g == TuneGenerator::Encounters ? "encounters" : "crossings"; }
+
+namespace {
+
+/// The benchmark's seeds: held-out = the benchmark's own set, training and validation beside it.
+std::uint64_t encounterSeed(std::uint64_t seed, ScenarioSet set) {
+  switch (set) {
+    case ScenarioSet::HeldOut: return seed;
+    case ScenarioSet::Training: return seed + 1000;
+    case ScenarioSet::Validation: return seed + 2000;
+  }
+  return seed;
+}
+
+std::string tuneScenarioYaml(std::uint64_t seed, ScenarioSet set, int index, const TuneSetOptions& o) {
+  if (o.generator == TuneGenerator::Crossings) return encounterScenarioYaml(seed, set, index, o.crossings);
+  const std::uint64_t set_seed = encounterSeed(seed, set);
+  const auto i = static_cast<std::uint64_t>(index);
+  std::string y = encounterYaml(randomEncounter(set_seed, i));
+  // The benchmark's sensing seed of the same encounter (bench/encounters.cpp, sensingSeed).
+  if (o.realistic_sensing) y += realisticSensingBlock(splitmix64(set_seed ^ splitmix64(i)));
+  return y;
+}
+
+}  // namespace
+
+EncounterSets makeTuneSets(std::uint64_t seed, int train, int validation, int test, const TuneSetOptions& o) {
+  EncounterSets s;
+  for (int i = 0; i < train; ++i) s.training_yaml.push_back(tuneScenarioYaml(seed, ScenarioSet::Training, i, o));
+  for (int i = 0; i < validation; ++i) s.validation_yaml.push_back(tuneScenarioYaml(seed, ScenarioSet::Validation, i, o));
+  for (int i = 0; i < test; ++i) s.held_out_yaml.push_back(tuneScenarioYaml(seed, ScenarioSet::HeldOut, i, o));
+  const std::pair<const std::vector<std::string>*, const std::vector<std::string>*> pairs[] = {
+      {&s.training_yaml, &s.held_out_yaml}, {&s.training_yaml, &s.validation_yaml}, {&s.validation_yaml, &s.held_out_yaml}};
+  for (const auto& [a, b] : pairs)
+    if (const auto shared = sharedScenarios(*a, *b); !shared.empty())
+      throw std::logic_error(fmt::format("tune: two sets share a scenario ({} and {})", shared[0].first, shared[0].second));
+  const auto load = [&](const std::vector<std::string>& yaml, std::vector<Scenario>& out, ScenarioSet set) {
+    for (std::size_t i = 0; i < yaml.size(); ++i) {
+      Scenario sc = loadScenarioFromString(yaml[i], ".", fmt::format("tune-{}-{}-{}", setName(set), seed, i));
+      sc.vessel.model.enabled = o.model_3dof;  // as `bench --model` does, whatever the text says
+      out.push_back(std::move(sc));
+    }
+  };
+  load(s.training_yaml, s.training, ScenarioSet::Training);
+  load(s.validation_yaml, s.validation, ScenarioSet::Validation);
+  load(s.held_out_yaml, s.held_out, ScenarioSet::HeldOut);
+  return s;
+}
+
 // ---------------------------------------------------------------- objective
 
 namespace {
@@ -236,7 +300,11 @@ Algorithm parseAlgorithm(const std::string& name) {
   if (name == "bobyqa") return Algorithm::Bobyqa;
   if (name == "cobyla") return Algorithm::Cobyla;
   if (name == "sbplx") return Algorithm::Sbplx;
-  throw InputError("", "--algorithm", "unknown algorithm '" + name + "' (neldermead, bobyqa, cobyla, sbplx)");
+  if (name == "crs2") return Algorithm::Crs2;
+  if (name == "isres") return Algorithm::Isres;
+  if (name == "esch") return Algorithm::Esch;
+  throw InputError("", "--algorithm",
+                   "unknown algorithm '" + name + "' (neldermead, bobyqa, cobyla, sbplx; global: crs2, isres, esch)");
 }
 
 const char* algorithmName(Algorithm a) {
@@ -245,9 +313,14 @@ const char* algorithmName(Algorithm a) {
     case Algorithm::Bobyqa: return "bobyqa";
     case Algorithm::Cobyla: return "cobyla";
     case Algorithm::Sbplx: return "sbplx";
+    case Algorithm::Crs2: return "crs2";
+    case Algorithm::Isres: return "isres";
+    case Algorithm::Esch: return "esch";
   }
   return "?";
 }
+
+bool globalAlgorithm(Algorithm a) { return a == Algorithm::Crs2 || a == Algorithm::Isres || a == Algorithm::Esch; }
 
 namespace {
 
@@ -290,7 +363,7 @@ double nloptObjective(unsigned n, const double* u, double* grad, void* data) {
 
 MinimiseResult minimise(const std::function<double(const std::vector<double>&)>& f, const std::vector<double>& x0,
                         const std::vector<double>& lo, const std::vector<double>& hi, int max_evaluations,
-                        Algorithm algorithm, double step) {
+                        Algorithm algorithm, double step, std::uint64_t seed) {
   const std::size_t n = x0.size();
   if (n == 0 || lo.size() != n || hi.size() != n) throw std::invalid_argument("minimise: x0, lo, hi must have one size > 0");
   for (std::size_t i = 0; i < n; ++i)
@@ -303,7 +376,12 @@ MinimiseResult minimise(const std::function<double(const std::vector<double>&)>&
     case Algorithm::Bobyqa: alg = n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA; break;  // BOBYQA needs n >= 2
     case Algorithm::Cobyla: alg = NLOPT_LN_COBYLA; break;
     case Algorithm::Sbplx: alg = NLOPT_LN_SBPLX; break;
+    case Algorithm::Crs2: alg = NLOPT_GN_CRS2_LM; break;
+    case Algorithm::Isres: alg = NLOPT_GN_ISRES; break;
+    case Algorithm::Esch: alg = NLOPT_GN_ESCH; break;
   }
+  // The global algorithms draw from NLopt's one generator: seed it, for the same search every run.
+  if (globalAlgorithm(algorithm)) nlopt_srand(static_cast<unsigned long>(seed));
   SearchState st;
   st.f = &f;
   st.lo = lo;
@@ -324,6 +402,7 @@ MinimiseResult minimise(const std::function<double(const std::vector<double>&)>&
   nlopt_set_maxeval(st.opt, max_evaluations);
   nlopt_set_xtol_abs1(st.opt, 1e-7);  // converged in the unit box: stop before the budget
   nlopt_set_initial_step(st.opt, steps.data());
+  if (globalAlgorithm(algorithm)) nlopt_set_population(st.opt, static_cast<unsigned>(2 * (n + 1)));
   double fmin = 0;
   const nlopt_result code = nlopt_optimize(st.opt, u.data(), &fmin);
   if (st.error) std::rethrow_exception(st.error);
@@ -338,6 +417,16 @@ MinimiseResult minimise(const std::function<double(const std::vector<double>&)>&
 std::vector<std::string> defaultTuneParamNames() {
   return {"heading_weight", "dist_weight", "velocity_weight", "colregs_dcpa_safe",
           "colregs_tcpa_max", "colregs_range", "current_gain", "obstacle_gain"};
+}
+
+std::vector<std::string> defaultTuneParamNames(TuneGenerator generator) {
+  std::vector<std::string> names = defaultTuneParamNames();
+  if (generator == TuneGenerator::Encounters) names.resize(6);  // no current, no islands: not the gains
+  return names;
+}
+
+std::string defaultTunePlanner(TuneGenerator generator) {
+  return generator == TuneGenerator::Encounters ? "astar" : "coc-rrtstar";
 }
 
 TuneParam tuneParam(const std::string& name) {
@@ -402,14 +491,65 @@ std::vector<double> valuesOf(const Assignment& a) {
 
 }  // namespace
 
+PairedGain pairedGain(const Evaluation& table3, const Evaluation& tuned, std::uint64_t seed, int resamples) {
+  const std::size_t n = table3.outcomes.size();
+  if (tuned.outcomes.size() != n) throw std::invalid_argument("pairedGain: the two evaluations cover different sets");
+  PairedGain g;
+  g.n = static_cast<int>(n);
+  g.resamples = resamples;
+  if (n == 0) return g;
+  const auto means = [&](const auto& index) {
+    double a = 0, b = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      a += table3.outcomes[index(k)].cost;
+      b += tuned.outcomes[index(k)].cost;
+    }
+    return std::pair{a / static_cast<double>(n), b / static_cast<double>(n)};
+  };
+  std::tie(g.mean_default, g.mean_tuned) = means([](std::size_t k) { return k; });
+  g.gain = g.mean_default - g.mean_tuned;
+  g.relative = g.mean_default > 0 ? g.gain / g.mean_default : 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    g.better += tuned.outcomes[k].cost < table3.outcomes[k].cost ? 1 : 0;
+    g.worse += tuned.outcomes[k].cost > table3.outcomes[k].cost ? 1 : 0;
+  }
+  // Percentile bootstrap over scenarios, both costs of a scenario drawn together (paired).
+  Rng rng(seed);
+  std::vector<std::size_t> draw(n);
+  std::vector<double> gains, relatives;
+  for (int r = 0; r < resamples; ++r) {
+    for (auto& d : draw) d = static_cast<std::size_t>(rng.below(n));
+    const auto [a, b] = means([&](std::size_t k) { return draw[k]; });
+    gains.push_back(a - b);
+    relatives.push_back(a > 0 ? (a - b) / a : 0.0);
+  }
+  const auto percentile = [&](std::vector<double>& v, double q) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
+  g.gain_lo = percentile(gains, 0.025);
+  g.gain_hi = percentile(gains, 0.975);
+  g.relative_lo = percentile(relatives, 0.025);
+  g.relative_hi = percentile(relatives, 0.975);
+  return g;
+}
+
 TuneResult runTune(const TuneOptions& o) {
   if (o.params.empty()) throw InputError("", "--params", "nothing to tune");
   if (o.train < 1 || o.test < 1) throw InputError("", "--train", "need at least one training and one held-out scenario");
+  if (o.validation < 0) throw InputError("", "--validation", "must be >= 0");
+  if (o.finalists < 1) throw InputError("", "--finalists", "must be >= 1");
   TuneResult r;
   r.params = o.params;
-  const EncounterSets sets = makeEncounterSets(o.seed, o.train, o.test, o.gen);
+  TuneSetOptions set_options;
+  set_options.generator = o.generator;
+  set_options.crossings = o.gen;
+  set_options.realistic_sensing = o.realistic_sensing;
+  set_options.model_3dof = o.model_3dof;
+  const EncounterSets sets = makeTuneSets(o.seed, o.train, o.validation, o.test, set_options);
   r.training_yaml = sets.training_yaml;
   r.held_out_yaml = sets.held_out_yaml;
+  r.validation_yaml = sets.validation_yaml;
   std::vector<double> lo, hi;
   for (const TuneParam& p : o.params) {
     r.defaults.push_back(p.start);
@@ -435,17 +575,53 @@ TuneResult runTune(const TuneOptions& o) {
     if (o.progress) o.progress(done, o.evaluations, f, best);
     return f;
   };
-  r.search = minimise(trainObjective, r.defaults, lo, hi, o.evaluations, o.algorithm);
-  r.tuned = valuesOf(assignmentOf(o.params, r.search.x));
-  r.train_tuned = r.search.f;
+  r.search = minimise(trainObjective, r.defaults, lo, hi, o.evaluations, o.algorithm, 0.25, o.seed);
   const Assignment def = assignmentOf(o.params, r.defaults);
   if (auto it = cache.find(valuesOf(def)); it != cache.end())
     r.train_default = it->second;
   else
-    r.train_default = evaluate(sets.training, def, o.eval).objective;
+    r.train_default = cache[valuesOf(def)] = evaluate(sets.training, def, o.eval).objective;
+  r.tuned = valuesOf(assignmentOf(o.params, r.search.x));
+  r.train_tuned = r.search.f;
+  if (!sets.validation.empty()) {
+    // The finalists: Table 3 and the best other candidates by training objective (ties by value:
+    // deterministic), compared on the validation set. A finalist replaces Table 3 only when its
+    // paired gain there is positive with 95 % confidence (the bootstrap interval's lower end
+    // above 0), the largest such gain winning: a mean that noise alone could give does not count
+    // (the first 100-scenario run returned a finalist 3.7 s better on validation, interval
+    // [-7.9, +16.5] s, that was 6.7 s worse held out).
+    std::vector<std::pair<double, std::vector<double>>> ranked;
+    for (const auto& [values, f] : cache)
+      if (values != valuesOf(def)) ranked.emplace_back(f, values);
+    std::sort(ranked.begin(), ranked.end());
+    r.finalists.push_back({valuesOf(def), r.train_default, 0.0});
+    for (std::size_t k = 0; k < ranked.size() && static_cast<int>(r.finalists.size()) < o.finalists + 1; ++k)
+      r.finalists.push_back({ranked[k].second, ranked[k].first, 0.0});
+    std::size_t chosen = 0;
+    double chosen_gain = 0.0;
+    std::vector<Evaluation> evaluations;
+    for (std::size_t k = 0; k < r.finalists.size(); ++k) {
+      Assignment a;
+      for (std::size_t i = 0; i < o.params.size(); ++i) a.emplace_back(o.params[i].name, r.finalists[k].values[i]);
+      evaluations.push_back(evaluate(sets.validation, a, o.eval));
+      r.finalists[k].validation = evaluations.back().objective;
+      if (k == 0) continue;
+      const PairedGain g = pairedGain(evaluations.front(), evaluations.back(), splitmix64(o.seed ^ (0xA11 + k)));
+      r.finalists[k].validation_gain_lo = g.gain_lo;
+      if (g.gain_lo > 0.0 && g.gain > chosen_gain) chosen = k, chosen_gain = g.gain;
+    }
+    r.kept_default = chosen == 0;
+    r.tuned = r.finalists[chosen].values;
+    r.train_tuned = r.finalists[chosen].train;
+    r.validation_default = evaluations.front();
+    r.validation_tuned = evaluations[chosen];
+  }
   // The reported result: both parameter sets on the held-out scenarios, never seen by the search.
+  Assignment tuned;
+  for (std::size_t i = 0; i < o.params.size(); ++i) tuned.emplace_back(o.params[i].name, r.tuned[i]);
   r.heldout_default = evaluate(sets.held_out, def, o.eval);
-  r.heldout_tuned = evaluate(sets.held_out, assignmentOf(o.params, r.tuned), o.eval);
+  r.heldout_tuned = r.tuned == valuesOf(def) ? r.heldout_default : evaluate(sets.held_out, tuned, o.eval);
+  r.heldout_gain = pairedGain(r.heldout_default, r.heldout_tuned, splitmix64(o.seed ^ 0xB007));
   return r;
 }
 
@@ -466,9 +642,10 @@ std::string num(double x, const char* f = "{:.2f}") { return std::isfinite(x) ? 
 std::string tuneReport(const TuneResult& r, const TuneOptions& o) {
   std::string s = "# usvplan tune report\n\n";
   s += fmt::format(
-      "Seed {}, {} training and {} held-out encounter scenarios, {} + {}, optimiser {} with a budget of {} "
-      "evaluations ({} used, stop: {}), jobs {}.\n\n",
-      o.seed, o.train, o.test, o.eval.planner, o.eval.local, algorithmName(o.algorithm), o.evaluations,
+      "Seed {}, {} scenarios ({} sensing, {} model): {} training, {} validation and {} held-out, {} + {}, optimiser {} "
+      "with a budget of {} evaluations ({} used, stop: {}), jobs {}.\n\n",
+      o.seed, generatorName(o.generator), o.realistic_sensing ? "realistic" : "perfect", o.model_3dof ? "3-DOF" : "kinematic",
+      o.train, o.validation, o.test, o.eval.planner, o.eval.local, algorithmName(o.algorithm), o.evaluations,
       r.search.evaluations, r.search.stop_reason, o.eval.jobs);
   s += fmt::format(
       "Objective per scenario: sailing time + {:g} s per collision + {:g} s per non-compliant encounter + {:g} s "
@@ -484,8 +661,30 @@ std::string tuneReport(const TuneResult& r, const TuneOptions& o) {
     s += fmt::format("| {} | {} | {} | {}/{} | {} | {}/{} | {} |\n", set, which, num(e.objective), e.reached,
                      e.outcomes.size(), e.collisions, e.noncompliant, e.encounters, num(e.mean_time_reached));
   };
+  if (!r.finalists.empty()) {
+    row("validation", "Table 3", r.validation_default);
+    row("validation", r.kept_default ? "tuned (= Table 3, kept)" : "tuned", r.validation_tuned);
+  }
   row("held-out", "Table 3", r.heldout_default);
   row("held-out", "tuned", r.heldout_tuned);
+  const PairedGain& g = r.heldout_gain;
+  s += fmt::format(
+      "\n**Held-out gain** (Table 3's mean cost minus the tuned one, per scenario, paired; 95 % percentile bootstrap over "
+      "{} resamples of the {} scenarios): **{:+.2f} s** [{:+.2f}, {:+.2f}], **{:+.1f} %** [{:+.1f} %, {:+.1f} %]. Tuned costs "
+      "less on {} scenarios and more on {}.\n",
+      g.resamples, g.n, g.gain, g.gain_lo, g.gain_hi, 100 * g.relative, 100 * g.relative_lo, 100 * g.relative_hi, g.better,
+      g.worse);
+  if (!r.finalists.empty()) {
+    s += "\nFinalists (Table 3 first), their training and validation objectives (s), and the lower end of the 95 % interval "
+         "of their validation gain over Table 3 (> 0 is needed to replace it):\n\n| # | values | training | validation | gain, "
+         "lower end |\n| --- | --- | --- | --- | --- |\n";
+    for (std::size_t k = 0; k < r.finalists.size(); ++k) {
+      std::string v;
+      for (double x : r.finalists[k].values) v += fmt::format("{}{:.4g}", v.empty() ? "" : ", ", x);
+      s += fmt::format("| {} | {} | {} | {} | {} |\n", k, v, num(r.finalists[k].train), num(r.finalists[k].validation),
+                       k == 0 ? std::string("—") : fmt::format("{:+.2f}", r.finalists[k].validation_gain_lo));
+    }
+  }
   s += fmt::format("\nTraining objective (not the result): Table 3 {}, tuned {}.\n\n", num(r.train_default), num(r.train_tuned));
   s += "Held-out scenarios, cost per scenario (s):\n\n| # | Table 3 | tuned |\n| --- | --- | --- |\n";
   for (std::size_t i = 0; i < r.heldout_default.outcomes.size(); ++i) {

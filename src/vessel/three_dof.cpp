@@ -208,6 +208,13 @@ VesselState ThreeDofModel::step(const VesselState& s, const VesselCommand& cmd, 
   return x;
 }
 
+std::unique_ptr<VesselModel> ThreeDofModel::withIntegrationStep(double max_step) const {
+  if (!(max_step > p_.internal_dt)) return nullptr;
+  ThreeDofParams p = p_;
+  p.internal_dt = max_step;
+  return std::make_unique<ThreeDofModel>(p, spec_);
+}
+
 double ThreeDofModel::topSpeed() const { return invertDamping(p_.damp_u, p_.damp_uu, p_.fx_max); }
 
 double ThreeDofModel::maxYawRate() const {

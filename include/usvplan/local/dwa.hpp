@@ -78,6 +78,8 @@ class TrajectoryGenerator {
   const VesselModel& modelFor(const LocalContext& ctx);
   DwaParams params_;
   std::unique_ptr<VesselModel> fallback_model_;  ///< when ctx.model is null
+  /// ctx.model stepping at dwa_model_step (3-DOF: its 0.01 s RK4 was 95 % of a 3-DOF run).
+  std::unique_ptr<VesselModel> prediction_model_;
   // The islands within reach of this cycle's rollouts (rebuilt only when the subset changes).
   std::vector<int> island_ids_;
   const ObstacleMap* island_source_{nullptr};

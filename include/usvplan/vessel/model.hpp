@@ -50,6 +50,10 @@ class VesselModel {
   /// The manoeuvres this model can state in closed form, each also simulated, from straight
   /// running at `speed`. Default: none.
   virtual std::vector<ManoeuvreTrial> manoeuvreTrials(double /*speed*/) const { return {}; }
+  /// The same model integrating with steps of at most `max_step` s, for predictions that need
+  /// less accuracy than the truth (the local planner's rollouts); nullptr when this model has no
+  /// step to coarsen or already steps as coarsely.
+  virtual std::unique_ptr<VesselModel> withIntegrationStep(double /*max_step*/) const { return nullptr; }
   /// Velocity over ground of state s in current c.
   static Vec2 groundVelocity(const VesselState& s, Vec2 current) { return Vec2{s.u, s.v}.rotated(s.heading) + current; }
 };

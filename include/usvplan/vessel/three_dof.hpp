@@ -86,6 +86,8 @@ class ThreeDofModel final : public VesselModel {
   std::string name() const override { return "3dof"; }
   VesselState step(const VesselState& s, const VesselCommand& cmd, Vec2 current, double dt) const override;
   std::vector<ManoeuvreTrial> manoeuvreTrials(double speed) const override;
+  /// A copy whose RK4 step (and controller rate) is max_step instead of params().internal_dt.
+  std::unique_ptr<VesselModel> withIntegrationStep(double max_step) const override;
 
   /// Open loop: advances under fixed body forces for dt (the controllers' memory is untouched).
   VesselState stepForces(const VesselState& s, const BodyForces& tau, Vec2 current, double dt) const;
