@@ -601,9 +601,7 @@ TuneResult runTune(const TuneOptions& o) {
     double chosen_gain = 0.0;
     std::vector<Evaluation> evaluations;
     for (std::size_t k = 0; k < r.finalists.size(); ++k) {
-      Assignment a;
-      for (std::size_t i = 0; i < o.params.size(); ++i) a.emplace_back(o.params[i].name, r.finalists[k].values[i]);
-      evaluations.push_back(evaluate(sets.validation, a, o.eval));
+      evaluations.push_back(evaluate(sets.validation, assignmentOf(o.params, r.finalists[k].values), o.eval));
       r.finalists[k].validation = evaluations.back().objective;
       if (k == 0) continue;
       const PairedGain g = pairedGain(evaluations.front(), evaluations.back(), splitmix64(o.seed ^ (0xA11 + k)));
@@ -617,10 +615,9 @@ TuneResult runTune(const TuneOptions& o) {
     r.validation_tuned = evaluations[chosen];
   }
   // The reported result: both parameter sets on the held-out scenarios, never seen by the search.
-  Assignment tuned;
-  for (std::size_t i = 0; i < o.params.size(); ++i) tuned.emplace_back(o.params[i].name, r.tuned[i]);
   r.heldout_default = evaluate(sets.held_out, def, o.eval);
-  r.heldout_tuned = r.tuned == valuesOf(def) ? r.heldout_default : evaluate(sets.held_out, tuned, o.eval);
+  r.heldout_tuned =
+      r.tuned == valuesOf(def) ? r.heldout_default : evaluate(sets.held_out, assignmentOf(o.params, r.tuned), o.eval);
   r.heldout_gain = pairedGain(r.heldout_default, r.heldout_tuned, splitmix64(o.seed ^ 0xB007));
   return r;
 }
