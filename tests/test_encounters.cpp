@@ -487,6 +487,57 @@ TEST(Encounters, CliEmitsTheCommittedImazuFiles) {
     EXPECT_EQ(slurp(dir / "emitted" / (study::imazuName(n) + ".yaml")), slurp(imazuFile(n))) << n;
 }
 
+// With --sensing realistic the emitted file is the text a realistic run simulates (sensing
+// block and seed), so `usvplan simulate` replays it; both variants at once are refused.
+TEST(Encounters, CliEmitsTheRealisticRunsText) {
+  const fs::path dir = scratchDir("encounters-emit-realistic");
+  const auto run = runCli("bench --encounters --set all --count 2 --seed 3 --sensing realistic --emit emitted", dir);
+  ASSERT_EQ(run.code, 0) << run.err;
+  bench::EncounterBenchOptions o;
+  o.set = "all";
+  o.count = 2;
+  o.seed = 3;
+  o.sensing = {"realistic"};
+  o.imazu_dir = fs::path(USVPLAN_SOURCE_DIR) / "scenarios" / "imazu";
+  for (const bench::EncounterJob& job : bench::encounterJobs(o)) {
+    const std::string name = job.set == "imazu" ? study::imazuName(static_cast<int>(job.encounter))
+                                                : study::randomEncounter(3, job.encounter).name;
+    EXPECT_EQ(slurp(dir / "emitted" / (name + ".yaml")), bench::encounterScenarioText(job, o)) << name;
+  }
+  EXPECT_NE(slurp(dir / "emitted" / "imazu-05.yaml").find("seed: 5}"), std::string::npos);
+  const auto both = runCli("bench --encounters --set imazu --sensing both --emit again", dir);
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("one sensing variant"), std::string::npos) << both.err;
+}
+
+// --planner-param sets a planner parameter in every run and is named in the records' config;
+// a malformed pair or an unknown key is refused with the option or the key named.
+TEST(Encounters, CliPlannerParamReachesEveryRun) {
+  const fs::path dir = scratchDir("encounters-planner-param");
+  const std::string common = fmt::format("bench --encounters --set random --count 2 --seed 5 --scenes '{}'",
+                                         (fs::path(USVPLAN_SOURCE_DIR) / "scenarios").string());
+  ASSERT_EQ(runCli(common + " --out plain", dir).code, 0);
+  const auto tuned = runCli(common + " --planner-param colregs_dcpa_safe=80 --planner-param colregs_range=600 --out tuned", dir);
+  ASSERT_EQ(tuned.code, 0) << tuned.err;
+  const std::string plain = slurp(dir / "plain" / "encounters.jsonl"), with = slurp(dir / "tuned" / "encounters.jsonl");
+  EXPECT_EQ(plain.find("planner="), std::string::npos);  // the config line of old records is unchanged
+  EXPECT_NE(with.find("planner={colregs_dcpa_safe: 80, colregs_range: 600}"), std::string::npos);
+  // The parameters reach the planner: a wider risk test latches more, so the voyages differ.
+  auto voyages = [](const std::string& jsonl) {
+    std::string v;
+    std::istringstream in(jsonl);
+    for (std::string line; std::getline(in, line);) v += nlohmann::json::parse(line)["path_length"].dump() + " ";
+    return v;
+  };
+  EXPECT_NE(voyages(plain), voyages(with));
+  const auto bad = runCli(common + " --planner-param colregs_dcpa_safe", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--planner-param"), std::string::npos) << bad.err;
+  const auto unknown = runCli(common + " --planner-param no_such_key=1", dir);
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("planner.no_such_key"), std::string::npos) << unknown.err;
+}
+
 TEST(Encounters, CliRunsShardsAndMergesThem) {
   const fs::path dir = scratchDir("encounters-cli");
   const std::string common = fmt::format("bench --encounters --set random --count 3 --seed 5 --local none --scenes '{}'",

@@ -59,12 +59,14 @@ struct BenchOptions {
   std::string global{"astar"};
   double safety_domain{50};
   std::string emit;
+  std::vector<std::string> planner_params;  ///< --planner-param KEY=VALUE, repeatable
 };
 
 /// Options that belong to one mode only; given in the other they would be ignored silently.
 const std::vector<std::string> kTableOnly = {"--table", "--runs", "--planners", "--iterations"};
 const std::vector<std::string> kEncounterOnly = {"--set",   "--count",  "--seed",          "--sensing",
-                                                 "--model", "--local", "--global", "--safety-domain", "--emit"};
+                                                 "--model", "--local", "--global", "--safety-domain", "--emit",
+                                                 "--planner-param"};
 
 std::vector<int> parseTables(const std::string& text) {
   if (text == "all") return bench::tableNumbers();
@@ -204,19 +206,30 @@ std::vector<std::string> variants(const std::string& text, const std::vector<std
   return splitList(text);
 }
 
-/// --emit DIR: the set's scenario files, as the benchmark runs them.
+/// --emit DIR: the set's scenario files, as the benchmark runs them; with `--sensing realistic`
+/// each with the sensing block (and seed) of its realistic runs, so a failed run replays.
 int emitScenarios(const BenchOptions& o, const bench::EncounterBenchOptions& options) {
+  if (options.sensing.size() != 1)
+    throw InputError("", "--sensing", "--emit writes one file per encounter: give one sensing variant, perfect or realistic");
+  const bool realistic = options.sensing.front() == "realistic";
+  auto yamlOptions = [&](const std::string& set, std::uint64_t encounter) {
+    study::YamlOptions y;
+    if (realistic) y.sensing_seed = bench::encounterSensingSeed(set, encounter, options.seed);
+    return y;
+  };
   const fs::path dir = outputDir(o.emit);
   std::size_t written = 0;
   if (options.set == "imazu" || options.set == "all")
     for (int n = 1; n <= study::kImazuProblems; ++n, ++written)
-      writeFile(dir / (study::imazuName(n) + ".yaml"), study::encounterYaml(study::imazuProblem(n)));
+      writeFile(dir / (study::imazuName(n) + ".yaml"),
+                study::encounterYaml(study::imazuProblem(n), yamlOptions("imazu", static_cast<std::uint64_t>(n))));
   if (options.set == "random" || options.set == "all")
     for (int i = 0; i < options.count; ++i, ++written) {
       const study::EncounterDesign d = study::randomEncounter(options.seed, static_cast<std::uint64_t>(i));
-      writeFile(dir / (d.name + ".yaml"), study::encounterYaml(d));
+      writeFile(dir / (d.name + ".yaml"), study::encounterYaml(d, yamlOptions("random", static_cast<std::uint64_t>(i))));
     }
-  std::cout << fmt::format("wrote {} scenario file(s) to {}\n", written, dir.string());
+  std::cout << fmt::format("wrote {} scenario file(s) to {}{}\n", written, dir.string(),
+                           realistic ? " (with the realistic sensing block)" : "");
   return 0;
 }
 
@@ -230,6 +243,12 @@ int runEncounters(const BenchOptions& o) {
   options.locals = splitList(o.local);
   options.global = o.global;
   options.safety_domain = o.safety_domain;
+  for (const std::string& kv : o.planner_params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      throw InputError("", "--planner-param", fmt::format("expected KEY=VALUE, got '{}'", kv));
+    options.planner_params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
   options.shard = bench::parseShard(o.shard);
   bench::checkEncounterOptions(options);
   if (!o.emit.empty()) return emitScenarios(o, options);
@@ -344,6 +363,8 @@ Runner registerBench(CLI::App& app) {
   sub->add_option("--safety-domain", opt->safety_domain, "Encounters: a pass closer than this (m, hull to hull) is a near miss")
       ->capture_default_str();
   sub->add_option("--emit", opt->emit, "Encounters: write the set's scenario files to DIR instead of running");
+  sub->add_option("--planner-param", opt->planner_params,
+                  "Encounters: KEY=VALUE, a planner parameter for every run (the scenario's `planner:` block); repeatable");
   return [opt, sub]() { return runBench(*opt, *sub); };
 }
 

@@ -42,11 +42,20 @@ void checkOneOf(const std::vector<std::string>& given, const std::vector<std::st
 bool wantsImazu(const std::string& set) { return set == "imazu" || set == "all"; }
 bool wantsRandom(const std::string& set) { return set == "random" || set == "all"; }
 
+/// `k1: v1, k2: v2` of --planner-param, in the order given.
+std::string plannerBlockBody(const EncounterBenchOptions& o) {
+  std::string body;
+  for (const auto& [key, value] : o.planner_params) body += (body.empty() ? "" : ", ") + key + ": " + value;
+  return body;
+}
+
 /// The benchmark's settings in one line: records of different settings must not be merged.
 std::string configLine(const EncounterBenchOptions& o) {
-  return fmt::format("set={} count={} seed={} local={} sensing={} model={} global={} safety_domain={}", o.set,
-                     wantsRandom(o.set) ? o.count : 0, wantsRandom(o.set) ? o.seed : 0, joined(o.locals),
-                     joined(o.sensing), joined(o.models), o.global, o.safety_domain);
+  std::string line = fmt::format("set={} count={} seed={} local={} sensing={} model={} global={} safety_domain={}", o.set,
+                                 wantsRandom(o.set) ? o.count : 0, wantsRandom(o.set) ? o.seed : 0, joined(o.locals),
+                                 joined(o.sensing), joined(o.models), o.global, o.safety_domain);
+  if (!o.planner_params.empty()) line += " planner={" + plannerBlockBody(o) + "}";  // older lines unchanged
+  return line;
 }
 
 std::filesystem::path imazuFile(const EncounterBenchOptions& o, std::uint64_t number) {
@@ -62,16 +71,15 @@ std::string readText(const std::filesystem::path& file) {
   return s.str();
 }
 
-/// Per-run sensing seed: one per encounter, shared by its planner and model variants so they
-/// see the same sensor draws.
-std::uint64_t sensingSeed(const EncounterJob& job, std::uint64_t set_seed) {
-  return job.set == "imazu" ? job.encounter : splitmix64(set_seed ^ splitmix64(job.encounter));
-}
-
 /// The text of a job whose random design (if any) is already drawn.
 std::string scenarioText(const EncounterJob& job, const EncounterBenchOptions& o, const study::EncounterDesign* design) {
   std::string text = design ? study::encounterYaml(*design) : readText(imazuFile(o, job.encounter));
-  if (job.sensing == "realistic") text += study::realisticSensingBlock(sensingSeed(job, o.seed));
+  if (job.sensing == "realistic") text += study::realisticSensingBlock(encounterSensingSeed(job.set, job.encounter, o.seed));
+  if (!o.planner_params.empty()) {
+    if (text.starts_with("planner:") || text.find("\nplanner:") != std::string::npos)
+      throw InputError("", "--planner-param", "the scenario has a `planner:` block of its own: edit it instead");
+    text += "planner: {" + plannerBlockBody(o) + "}\n";
+  }
   return text;
 }
 
@@ -86,6 +94,10 @@ double number(const nlohmann::json& j) { return j.is_null() ? kNaN : j.get<doubl
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
+
+std::uint64_t encounterSensingSeed(const std::string& set, std::uint64_t encounter, std::uint64_t set_seed) {
+  return set == "imazu" ? encounter : splitmix64(set_seed ^ splitmix64(encounter));
+}
 
 const std::vector<std::string>& encounterSets() {
   static const std::vector<std::string> v = {"imazu", "random", "all"};

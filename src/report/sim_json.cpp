@@ -104,7 +104,10 @@ nlohmann::json simResultToJson(const SimResult& r, const Scenario* scenario, con
                    {"side", e.side},
                    {"bearing", finiteOrNull(e.bearing)},
                    {"compliant", e.compliant},
-                   {"reason", e.reason}});
+                   {"reason", e.reason},
+                   {"t_latched", finiteOrNull(e.t_latched)},
+                   {"t_released", finiteOrNull(e.t_released)},
+                   {"t_rule17b", finiteOrNull(e.t_rule17b)}});
   j["encounters"] = std::move(enc);
 
   nlohmann::json gaps = nlohmann::json::object();

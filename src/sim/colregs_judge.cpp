@@ -116,6 +116,8 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
     v.reason = "no risk of collision";
     return v;  // nothing to comply with
   }
+  v.t_latched = s[i_latch].t;
+  v.t_released = s[i_end].t;
   const double held_heading = s[i_latch].own_heading, held_u = s[i_latch].own_u;
   const std::size_t i_last = std::max(i_latch, std::min(i_end, std::max(i_cpa, i_latch)));
   double max_port = 0.0, max_starboard = 0.0;  // heading deviations from the latched heading
@@ -160,6 +162,7 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
       case EncounterType::CrossingStandOn:
       case EncounterType::Overtaken: {
         const std::size_t i_act = rule17bOnset(s, i_latch, i_last, radii, th);
+        if (i_act <= i_last) r.t_rule17b = s[i_act].t;
         // Course and speed to keep: as latched, and afresh after each excused interval.
         double worst_course = 0.0, worst_speed = 0.0, ref_heading = held_heading, ref_u = held_u;
         bool was_excused = false;

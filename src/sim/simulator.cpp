@@ -440,6 +440,9 @@ void Simulation::judge() {
       r.type = verdicts[i].type;
       r.compliant = verdicts[i].compliant;
       r.reason = verdicts[i].reason;
+      r.t_latched = verdicts[i].t_latched;
+      r.t_released = verdicts[i].t_released;
+      r.t_rule17b = verdicts[i].t_rule17b;
     }
   }
   res_.closest_ship_distance = m.encounters.closestGaps();

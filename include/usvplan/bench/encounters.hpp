@@ -15,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -37,6 +38,9 @@ struct EncounterBenchOptions {
   std::vector<std::string> models{"kinematic"};   ///< kinematic and/or 3dof
   std::string global{"astar"};                    ///< the global planner (deterministic ones only)
   double safety_domain{50};                       ///< m, hull to hull: a closer pass is a near miss
+  /// Planner parameters for every run, written as the scenario's `planner:` block (a scenario
+  /// that has one already is refused); checked by the scenario loader like any other.
+  std::vector<std::pair<std::string, std::string>> planner_params;
   std::filesystem::path imazu_dir;                ///< folder holding imazu-01.yaml ... imazu-22.yaml
   Shard shard;
   /// Called after each finished job with (done, total) of this shard; for a progress bar.
@@ -56,6 +60,11 @@ struct EncounterJob {
 /// Every job (unsharded) in the fixed order: Imazu problems, then random encounters; within
 /// each encounter local planner, sensing, model in the order given.
 std::vector<EncounterJob> encounterJobs(const EncounterBenchOptions& options);
+
+/// The seed of the realistic sensing block of one encounter: its problem number for Imazu,
+/// splitmix64(set_seed ^ splitmix64(encounter)) for a random one. One per encounter, shared by
+/// its planner and model variants so they see the same sensor draws.
+std::uint64_t encounterSensingSeed(const std::string& set, std::uint64_t encounter, std::uint64_t set_seed);
 
 /// The scenario text a job runs: the Imazu file as committed, or the random encounter's text;
 /// with realistic sensing the sensing block (seeded by the job's encounter) appended.

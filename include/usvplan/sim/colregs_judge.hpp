@@ -3,6 +3,7 @@
 // ships' recorded tracks it latches the encounter type as the planner would (the rules of
 // local/colregs.hpp) and checks what the type demands (Rules 8, 13-17). It sits with the
 // simulator's metrics and reads its own thresholds (sim/judge_params.hpp), never the planner's.
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,11 @@ struct ComplianceVerdict {
   double cpa{0};       ///< m, closest distance between the centres
   double t_cpa{0};     ///< s
   std::string side;    ///< the other ship's side of us at the CPA: port / starboard / ahead / astern
+  /// s, when the judge latched the type (first risk of collision) and when the encounter ended;
+  /// NaN for "none". Rule 17(b)'s onset for a stand-on type (NaN: it never applied, or another type).
+  double t_latched{std::numeric_limits<double>::quiet_NaN()};
+  double t_released{std::numeric_limits<double>::quiet_NaN()};
+  double t_rule17b{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// The judge's classification thresholds, from its own parameters.

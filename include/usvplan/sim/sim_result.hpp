@@ -43,6 +43,11 @@ struct EncounterRecord {
   double bearing{0};     ///< rad, relative bearing of the other ship off the own bow at the CPA (CCW +)
   bool compliant{true};
   std::string reason;    ///< why not compliant (empty when compliant)
+  /// s, the judge's window: type latched, encounter over, Rule 17(b)'s onset (stand-on types);
+  /// NaN where there is none (sim/colregs_judge.hpp, ComplianceVerdict).
+  double t_latched{std::numeric_limits<double>::quiet_NaN()};
+  double t_released{std::numeric_limits<double>::quiet_NaN()};
+  double t_rule17b{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// One leg of a sailed mission, as the simulation clock measured it.
