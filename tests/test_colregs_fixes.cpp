@@ -3,9 +3,11 @@
 // "so close" Rule 17(b) and the track-aware latch margins.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "usvplan/bench/encounters.hpp"
 #include "usvplan/data/scenario_loader.hpp"
 #include "usvplan/local/colregs.hpp"
 #include "usvplan/local/colregs_params.hpp"
@@ -85,6 +87,96 @@ TEST(ColregsFixes, ATrackedShipsDutyIsHeldPastItsCpaByTheMargin) {
   EXPECT_EQ(latchAt(0.0, 16.0), EncounterType::None);             // released at the CPA
   EXPECT_EQ(latchAt(3.0, 16.0), EncounterType::CrossingGiveWay);  // held 3 s past it
   EXPECT_EQ(latchAt(3.0, 18.5), EncounterType::None);
+}
+
+// A track's TCPA doubt: the position error over the closing speed, and the velocity error over
+// the time to the CPA. Head-on at 10 m/s closing, 100 m off: 1 s per 10 m of position, 1 s per
+// 1 m/s of velocity (10 s out); the DCPA's doubt is the position error and 10 s of velocity error.
+TEST(ColregsFixes, ATracksCpaDoubtCountsItsVelocityError) {
+  const Vec2 rel{0, 100}, w{0, -10};
+  EXPECT_NEAR(tcpaSigma(rel, w, 10.0, 0.0), 1.0, 1e-12);
+  EXPECT_NEAR(tcpaSigma(rel, w, 0.0, 1.0), 1.0, 1e-12);
+  EXPECT_NEAR(tcpaSigma(rel, w, 10.0, 1.0), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(dcpaSigma(rel, w, 8.0, 0.6), 10.0, 1e-12);    // hypot(8, 0.6 x 10)
+  EXPECT_NEAR(dcpaSigma(-rel, w, 8.0, 0.6), 8.0, 1e-12);    // past the CPA: the position error only
+  // First order: the spread of TCPA over velocity errors of one sigma along the closing line.
+  const double plus = closestApproach(rel, w + Vec2{0, -0.01}).tcpa, minus = closestApproach(rel, w - Vec2{0, -0.01}).tcpa;
+  EXPECT_NEAR(std::abs(plus - minus) / 0.02, tcpaSigma(rel, w, 0.0, 1.0), 1e-3);
+}
+
+// Rule 17(b) on a track: a stand-on vessel whose tracked DCPA (15 m) is within its doubt (8 m) of
+// the action margin (radii 8 + 10 = 18 m) holds on at TCPA 10 s, where the truth would act; once
+// "so close" (hull to hull under 30 m) it acts, doubt or not.
+TEST(ColregsFixes, AStandOnVesselDoesNotActOnADcpaInDoubtUntilSoClose) {
+  auto acting = [](double act_dcpa, double tcpa) {
+    EncounterLatch latch(defaults());
+    LatchMargins margins;
+    margins.act_dcpa = act_dcpa;
+    // Own ship north at 10 m/s from the origin; a ship from port steering east at 10 m/s, its
+    // CPA 15 m off (perpendicular to the relative velocity (10, -10)) in `tcpa` seconds.
+    const Vec2 w{10, -10};
+    const Vec2 at_cpa = Vec2{1, 1}.normalized() * 15.0;
+    latch.update("TS1", 0.0, {0, 0}, 1.5707963267948966, 10.0, {0, 10}, at_cpa - w * tcpa, {10, 0}, 8.0, margins);
+    const LatchedEncounter& e = *latch.find("TS1");
+    EXPECT_EQ(e.type, EncounterType::CrossingStandOn);
+    EXPECT_NEAR(e.last.cpa.dcpa, 15.0, 1e-9);
+    return e.acting;
+  };
+  EXPECT_TRUE(acting(0.0, 10.0));   // TCPA 10 s < 12 s, DCPA < 18 m: the truth's Rule 17(b)
+  EXPECT_FALSE(acting(8.0, 10.0));  // 15 + 8 >= 18: not yet sure (141 m off)
+  EXPECT_TRUE(acting(8.0, 1.5));    // 26 m off, 18 m hull to hull: so close, act
+}
+
+/// The benchmark's own text of random encounter i of seed 1 with realistic sensing.
+Scenario realisticRandomEncounter(std::uint64_t i, const std::string& planner_block = "") {
+  bench::EncounterBenchOptions o;
+  o.set = "random";
+  o.sensing = {"realistic"};
+  const bench::EncounterJob job{0, "random", i, "proposed", "realistic", "kinematic"};
+  return loadScenarioFromString(bench::encounterScenarioText(job, o) + planner_block, ".", "random");
+}
+
+bool compliantWith(const SimResult& r, const std::string& ship) {
+  for (const EncounterRecord& e : r.encounters)
+    if (e.ship == ship) return e.compliant;
+  ADD_FAILURE() << "no record of " << ship;
+  return false;
+}
+
+// A duty to act for one ship, on tracks, ends later than the truth's; turning back to the route
+// then was a course change toward the stand-on ship still latched. Now the present course is kept
+// once the duty needs no alteration (random encounters 27 and 31 of seed 1: give-way to TS2, TS1
+// stand-on; TS1 overtaking, TS2 stand-on).
+TEST(ColregsFixes, AfterADutyToOneShipTheStandOnCourseIsKeptForAnother) {
+  EXPECT_TRUE(compliantWith(simulate(realisticRandomEncounter(27), "astar", "proposed"), "TS1"));
+  EXPECT_TRUE(compliantWith(simulate(realisticRandomEncounter(31), "astar", "proposed"), "TS2"));
+}
+
+// Random encounters 14 and 126 of seed 1 with realistic sensing: the tracked DCPA of the ship from
+// port dipped under Rule 17(b)'s margin while the true one (24 and 23 m) stayed above it, and the
+// vessel acted where the judge holds it to its course. With the DCPA doubt it holds on.
+TEST(ColregsFixes, AStandOnVesselHoldsOnWhileTheTrackedCollisionCourseIsInDoubt) {
+  for (const std::uint64_t i : {14u, 126u}) {
+    SCOPED_TRACE(i);
+    EXPECT_TRUE(compliantWith(simulate(realisticRandomEncounter(i), "astar", "proposed"), "TS1"));
+    const Scenario without = realisticRandomEncounter(i, "planner: {colregs_act_dcpa_sigmas: 0}\n");
+    EXPECT_FALSE(compliantWith(simulate(without, "astar", "proposed"), "TS1"));
+  }
+}
+
+// Head-on, once the avoidance course passes clear, the vessel holds it until the ship is past and
+// clear. It used to make for the route at once: port turns toward the ship being filtered out and
+// the route then abaft the beam, it went on turning to starboard round a full circle and passed
+// the ship starboard to starboard (random encounter 65 of seed 1, realistic sensing).
+TEST(ColregsFixes, AHeadOnVesselHoldsItsClearCourseInsteadOfARoundTurn) {
+  const SimResult r = simulate(realisticRandomEncounter(65), "astar", "proposed");
+  EXPECT_TRUE(compliantWith(r, "TS2"));
+  double turned = 0.0, most = 0.0;  // the largest starboard swing from the first heading, unwrapped
+  for (std::size_t k = 1; k < r.trajectory.size(); ++k) {
+    turned += angleDiff(r.trajectory[k].heading, r.trajectory[k - 1].heading);
+    most = std::max(most, -turned);
+  }
+  EXPECT_LT(most, kPi) << "a turn of " << most * 180.0 / kPi << " deg to starboard";
 }
 
 }  // namespace

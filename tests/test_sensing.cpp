@@ -534,12 +534,15 @@ namespace {
 
 /// Scene 2 with a dark ship (no AIS) that sails south away from the own ship, out of a 500 m
 /// radar's range after about 20 s, then turns east at t = 45 s unseen; plus the issue's AIS.
+/// A still "ghost" without AIS lies 680 m off the straight route, out of the radar's 500 m however
+/// the own ship gives way (at (400, -400) it was 502 m from the track at its nearest, then 461 m
+/// once the give-way duties were held on tracks: the fixture, not the sensing, had changed).
 std::string scene2WithDarkShip() {
   std::string yaml = slurp(kScene2);
   const std::string ships = "ships:\n";
   yaml.replace(yaml.find(ships), ships.size(),
                ships + "  - {name: dark, radius: 5.0, waypoints: [[-300, -450], [-300, -900], [300, -900]], speed: 10, ais: false}\n"
-                       "  - {name: ghost, radius: 5.0, start: [400, -400], velocity: [0, 0], ais: false}\n");
+                       "  - {name: ghost, radius: 5.0, start: [480, -480], velocity: [0, 0], ais: false}\n");
   // the issue's sensing with a 500 m radar, so that the dark ships leave its range
   std::string sensing = kIssueSensing;
   sensing.replace(sensing.find("range: 3000"), 11, "range: 500");

@@ -39,6 +39,21 @@ ClosestApproach closestApproach(Vec2 rel_position, Vec2 rel_velocity) {
   return {(rel_position + rel_velocity * tcpa).norm(), tcpa};
 }
 
+double tcpaSigma(Vec2 rel_position, Vec2 rel_velocity, double position_sigma, double velocity_sigma) {
+  const double w = std::max(rel_velocity.norm(), 0.1);
+  const ClosestApproach cpa = closestApproach(rel_position, rel_velocity);
+  // d tcpa / d r = -w / |w|^2;  d tcpa / d w = -(r + 2 tcpa w) / |w|^2, whose norm is
+  // sqrt(tcpa^2 |w|^2 + dcpa^2) / |w|^2 (r = -tcpa w + the CPA offset, perpendicular to w).
+  const double from_position = position_sigma / w;
+  const double from_velocity = velocity_sigma * std::hypot(cpa.tcpa * w, cpa.dcpa) / (w * w);
+  return std::hypot(from_position, from_velocity);
+}
+
+double dcpaSigma(Vec2 rel_position, Vec2 rel_velocity, double position_sigma, double velocity_sigma) {
+  const double tcpa = std::max(0.0, closestApproach(rel_position, rel_velocity).tcpa);
+  return std::hypot(position_sigma, velocity_sigma * tcpa);
+}
+
 EncounterAssessment classifyEncounter(Vec2 own_position, double own_heading, Vec2 own_velocity, Vec2 other_position,
                                       Vec2 other_velocity, const ColregsThresholds& th) {
   EncounterAssessment a;
@@ -108,7 +123,12 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
     ColregsThresholds sure = th_;  // Rule 17(b) crossed beyond the track's doubt
     sure.standon_act_tcpa -= margins.act_tcpa;
     sure.standon_act_range -= margins.act_range;
-    if (rule17bApplies(a.geometry.cpa, a.geometry.range, radii_sum, sure)) e.acting = true;
+    ColregsThresholds near = sure;  // "so close": the DCPA margin without the doubt
+    near.standon_act_tcpa = 0.0;
+    sure.standon_act_margin -= margins.act_dcpa;
+    if (rule17bApplies(a.geometry.cpa, a.geometry.range, radii_sum, sure) ||
+        rule17bApplies(a.geometry.cpa, a.geometry.range, radii_sum, near))
+      e.acting = true;
   }
   e.last = a.geometry;
   return e;

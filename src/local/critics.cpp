@@ -296,7 +296,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   const Vec2 own_v = VesselModel::groundVelocity(ctx.own, current);
 
   std::vector<Duty> acting, standing;
-  bool starboard_only = false, must_alter = false;
+  bool starboard_only = false, must_alter = false, gives_way = false;
   // The ground velocity of resuming the route (toward the lookahead point, crabbing against the
   // current at the present speed): a duty ends only once that would not close on the ship again.
   std::optional<Vec2> resume_v;
@@ -306,14 +306,20 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   }
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
-    // A track's TCPA near the CPA is uncertain by about its position sigma over the closing speed:
+    // A track's TCPA is uncertain by tcpaSigma (its position and, more, its velocity error):
     // hold the duty that many sigmas past the CPA, and act under Rule 17(b) only that many sigmas
     // inside its thresholds (all 0 on the truth).
-    const double closing = std::max((s.velocity - own_v).norm(), 0.1);
-    const double tcpa_sigma = s.position_sigma / closing;
+    const Vec2 rel = s.position - ctx.own.position, w = s.velocity - own_v;
+    const double tcpa_sigma = tcpaSigma(rel, w, s.position_sigma, s.velocity_sigma);
+    // The DCPA doubt fades with the time left: at Rule 17(b)'s TCPA threshold the vessel can
+    // still afford to wait for a surer track, near the CPA it cannot (a 3-DOF hull needs the
+    // seconds: random encounter 91 of seed 1 collided when the full doubt delayed the action).
+    const double time_left = std::clamp(closestApproach(rel, w).tcpa / std::max(th.standon_act_tcpa, 1e-9), 0.0, 1.0);
+    const double dcpa_doubt = dcpaSigma(rel, w, s.position_sigma, s.velocity_sigma) * time_left;
     const LatchMargins margins{.release_after = params_.colregs_release_sigmas * tcpa_sigma,
                                .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
                                .act_range = params_.colregs_act_sigmas * s.position_sigma,
+                               .act_dcpa = params_.colregs_act_dcpa_sigmas * dcpa_doubt,
                                .resume_velocity = resume_v};
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
                                               s.position, s.velocity, spec.radius + s.radius, margins);
@@ -327,12 +333,12 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       case EncounterType::None: continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;
-        starboard_only = true;
+        starboard_only = gives_way = true;
         addNote(note_, "head-on " + s.name);
         break;
       case EncounterType::CrossingGiveWay:
         duty.pass_astern = true;
-        starboard_only = true;
+        starboard_only = gives_way = true;
         addNote(note_, "give-way " + s.name);
         break;
       case EncounterType::Overtaking: addNote(note_, "overtaking " + s.name); break;
@@ -403,7 +409,8 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   }
   if (!acting.empty()) {
     // Rules 8 and 16: substantial action, early: steer for the smallest alteration that
-    // passes clear, until the present course does (then the path again, within the constraints).
+    // passes clear, then hold it (give way, head-on) or make for the path again, within the
+    // constraints (overtaking, Rule 17(b)).
     const LatchedEncounter* first = acting.front().e;  // the earliest latched sets the held heading
     for (const Duty& d : acting)
       if (d.e->t_latched < first->t_latched) first = d.e;
@@ -416,11 +423,28 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     if (hinting_) {
       hints.has_course = true;
       hints.course = a.course;
+      for (const Duty& d : standing) latch_.find(ctx.ships[d.ship].name)->suspended = true;
+      return;
     }
-    for (const Duty& d : standing) latch_.find(ctx.ships[d.ship].name)->suspended = true;
-    return;
+    // A head-on or give-way duty whose present course passes clear, with the route abaft the
+    // beam, holds that course until the ship is past and clear (Rule 8(d)) instead of steering
+    // for the route: port turns toward the ship are filtered out, and the heading critic then
+    // preferred to go on turning to starboard, round a full circle (random encounter 65 of seed
+    // 1, head-on: passed starboard to starboard after a round turn). With the route ahead of the
+    // beam the vessel makes for it as before.
+    const Vec2 to_route = ctx.lookahead - ctx.own.position;
+    const bool route_abaft = to_route.squaredNorm() > 1e-12 && std::abs(angleDiff(to_route.angle(), ctx.own.heading)) > kPi / 2;
+    if (gives_way && route_abaft) {
+      hints.has_course = true;
+      hints.course = a.course;
+    }
+    // The duties to act need no alteration now: with a stand-on ship latched, keep the present
+    // course and speed (below) rather than turn back to the route. That turn would be a course
+    // change under Rule 17(a) once the other duty ends, and a track's duty ends later than the
+    // truth's (colregs_release_sigmas): random encounters 27, 31 and 54 of seed 1 failed so.
+  } else {
+    hinting_ = false;
   }
-  hinting_ = false;
   if (standing.empty()) return;
   // Rule 17(a)(i): keep course and speed; only the sample nearest to that survives. After a
   // duty to another ship suspended it, the course and speed to keep are the present ones.
@@ -437,7 +461,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   std::size_t best = candidates.size();
   double best_d = kInf;
   for (std::size_t j = 0; j < candidates.size(); ++j) {
-    if (candidates[j].vetoed) continue;
+    if (candidates[j].vetoed || !keep_[j]) continue;  // within the other duties' constraints
     const double du = (candidates[j].cmd.u - e.held_speed) / us, dr = (candidates[j].cmd.r - r_hold) / rs;
     if (du * du + dr * dr < best_d) best_d = du * du + dr * dr, best = j;
   }

@@ -59,6 +59,13 @@ DynamicWindow dynamicWindow(const VesselState& own, const VesselSpec& spec, doub
 // ---------------------------------------------------------------- TrajectoryGenerator
 
 TrajectoryGenerator::TrajectoryGenerator(const DwaParams& params) : params_(params) {}
+
+// A track's position is off by about its sigma: the rollouts keep that much farther from its
+// hull (a chance margin), so admissibility and the clearance critics do not trust a tracked
+// position to the metre. On the truth the sigma is 0 and the hull is the ship's.
+double TrajectoryGenerator::trackedRadius(const ObservedShip& ship) const {
+  return ship.radius + params_.dwa_track_sigmas * ship.position_sigma;
+}
 TrajectoryGenerator::~TrajectoryGenerator() = default;
 
 const VesselModel& TrajectoryGenerator::modelFor(const LocalContext& ctx) {
@@ -141,7 +148,7 @@ void TrajectoryGenerator::rollout(const LocalContext& ctx, const VesselModel& mo
   c.contact_time = kInf;
   for (std::size_t i = 0; i < n; ++i) {
     const ObservedShip& ship = ctx.ships[i];
-    const double radii = own_radius + ship.radius, radii2 = radii * radii;
+    const double radii = own_radius + trackedRadius(ship), radii2 = radii * radii;
     Vec2 prev = c.states[0].position - ship.position;
     double best2 = prev.squaredNorm();
     for (int k = 1; k <= steps; ++k) {
@@ -232,7 +239,7 @@ void TrajectoryGenerator::refineContactTimes(const LocalContext& ctx, std::vecto
     }
     for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
       const ObservedShip& ship = ctx.ships[i];
-      const double radii = own_radius + ship.radius;
+      const double radii = own_radius + trackedRadius(ship);
       for (std::size_t k = 1; k < c.states.size(); ++k) {
         const double t0 = c.rollout_dt * static_cast<double>(k - 1), t1 = c.rollout_dt * static_cast<double>(k);
         if (t0 >= first) break;

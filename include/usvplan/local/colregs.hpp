@@ -92,6 +92,15 @@ struct ClosestApproach {
 /// CPA of two points moving at constant velocity; rel_position = other - own, rel_velocity likewise.
 ClosestApproach closestApproach(Vec2 rel_position, Vec2 rel_velocity);
 
+/// 1-sigma uncertainty of the TCPA of a tracked ship (first-order propagation): its position
+/// error over the closing speed, and its velocity error over the time to the CPA, which for a
+/// radar-only track (velocity sigma of metres per second) is the larger part. rel_position and
+/// rel_velocity as for closestApproach; sigmas per axis; the closing speed floored at 0.1 m/s.
+double tcpaSigma(Vec2 rel_position, Vec2 rel_velocity, double position_sigma, double velocity_sigma);
+/// 1-sigma uncertainty of its DCPA: the position error, and the velocity error over the time to
+/// the CPA (0 once it is past).
+double dcpaSigma(Vec2 rel_position, Vec2 rel_velocity, double position_sigma, double velocity_sigma);
+
 struct EncounterGeometry {
   double range{0};             ///< m
   double relative_bearing{0};  ///< rad, the other ship from our bow: > 0 port, < 0 starboard
@@ -147,6 +156,10 @@ struct LatchMargins {
   double release_after{0};  ///< s: the encounter is over only once TCPA < -release_after
   double act_tcpa{0};       ///< s: Rule 17(b)'s TCPA threshold is lowered by this
   double act_range{0};      ///< m: and its range threshold
+  /// m: and its DCPA margin (standon_act_margin), except once "so close" (standon_act_range):
+  /// a track whose DCPA is within its doubt of the margin is not yet surely on a collision
+  /// course, and holding on keeps the course the other ship expects; near, in doubt, act.
+  double act_dcpa{0};
   /// Rule 8(d), "until the other vessel is finally past and clear": the ground velocity the
   /// vessel would take to resume its route. When given, a head-on or give-way duty is not over while that
   /// velocity would make the ship a risk of collision again (the resumed course would close on

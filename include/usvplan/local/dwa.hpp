@@ -71,6 +71,9 @@ class TrajectoryGenerator {
   /// Sharpens contact_time from the step it falls in to the instant (bisection on the island
   /// segment, the exact root for a hull), for the dead end's choice among colliding samples.
   void refineContactTimes(const LocalContext& ctx, std::vector<Candidate>& cands) const;
+  /// A ship's hull radius as the rollouts measure it: widened by dwa_track_sigmas x the track's
+  /// position sigma (0 on the truth).
+  double trackedRadius(const ObservedShip& ship) const;
 
  private:
   void rollout(const LocalContext& ctx, const VesselModel& model, VesselCommand cmd, Candidate& c) const;
