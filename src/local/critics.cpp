@@ -296,7 +296,8 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   const Vec2 own_v = VesselModel::groundVelocity(ctx.own, current);
 
   std::vector<Duty> acting, standing;
-  bool starboard_only = false, must_alter = false, gives_way = false;
+  bool starboard_only = false, must_alter = false;
+  bool giving_way_to_an_unpassed_ship = false;  // a head-on or give-way ship still closing (TCPA > 0)
   // The ground velocity of resuming the route (toward the lookahead point, crabbing against the
   // current at the present speed): a duty ends only once that would not close on the ship again.
   std::optional<Vec2> resume_v;
@@ -328,17 +329,18 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       LatchedEncounter& held = *latch_.find(s.name);
       held.altered = std::max(held.altered, -angleDiff(ctx.own.heading, held.held_heading));
       if (held.altered < params_.colregs_min_alteration) must_alter = true;
+      if (e.last.cpa.tcpa > 0.0) giving_way_to_an_unpassed_ship = true;
     }
     switch (e.type) {
       case EncounterType::None: continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;
-        starboard_only = gives_way = true;
+        starboard_only = true;
         addNote(note_, "head-on " + s.name);
         break;
       case EncounterType::CrossingGiveWay:
         duty.pass_astern = true;
-        starboard_only = gives_way = true;
+        starboard_only = true;
         addNote(note_, "give-way " + s.name);
         break;
       case EncounterType::Overtaking: addNote(note_, "overtaking " + s.name); break;
@@ -427,14 +429,15 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       return;
     }
     // A head-on or give-way duty whose present course passes clear, with the route abaft the
-    // beam, holds that course until the ship is past and clear (Rule 8(d)) instead of steering
+    // beam, holds that course until the ship has passed its CPA (Rule 8(d)) instead of steering
     // for the route: port turns toward the ship are filtered out, and the heading critic then
     // preferred to go on turning to starboard, round a full circle (random encounter 65 of seed
     // 1, head-on: passed starboard to starboard after a round turn). With the route ahead of the
-    // beam the vessel makes for it as before.
+    // beam the vessel makes for it as before; held past the CPA, the resumed route kept closing
+    // on the ship, so the duty never ended and the vessel sailed away (scene 3, dwa-colregs).
     const Vec2 to_route = ctx.lookahead - ctx.own.position;
     const bool route_abaft = to_route.squaredNorm() > 1e-12 && std::abs(angleDiff(to_route.angle(), ctx.own.heading)) > kPi / 2;
-    if (gives_way && route_abaft) {
+    if (giving_way_to_an_unpassed_ship && route_abaft) {
       hints.has_course = true;
       hints.course = a.course;
     }
