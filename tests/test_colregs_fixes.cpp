@@ -128,12 +128,14 @@ TEST(ColregsFixes, AStandOnVesselDoesNotActOnADcpaInDoubtUntilSoClose) {
 }
 
 /// The benchmark's own text of random encounter i of seed 1 with realistic sensing.
-Scenario realisticRandomEncounter(std::uint64_t i, const std::string& planner_block = "") {
+Scenario realisticRandomEncounter(std::uint64_t i, const std::string& planner_block = "", bool three_dof = false) {
   bench::EncounterBenchOptions o;
   o.set = "random";
   o.sensing = {"realistic"};
   const bench::EncounterJob job{0, "random", i, "proposed", "realistic", "kinematic"};
-  return loadScenarioFromString(bench::encounterScenarioText(job, o) + planner_block, ".", "random");
+  std::string text = bench::encounterScenarioText(job, o) + planner_block;
+  if (three_dof) text.replace(text.find("vessel: {"), 9, "vessel: {model: 3dof, ");
+  return loadScenarioFromString(text, ".", "random");
 }
 
 bool compliantWith(const SimResult& r, const std::string& ship) {
@@ -177,6 +179,18 @@ TEST(ColregsFixes, AHeadOnVesselHoldsItsClearCourseInsteadOfARoundTurn) {
     most = std::max(most, -turned);
   }
   EXPECT_LT(most, kPi) << "a turn of " << most * 180.0 / kPi << " deg to starboard";
+}
+
+// Alongside a ship at nearly its speed a track's TCPA doubt runs to minutes, and a release margin
+// of 3 sigma kept the stand-on duty (and its course) until the time limit, 4 km past the goal
+// (random encounter 969 of seed 1, 3-DOF). colregs_release_max caps it.
+TEST(ColregsFixes, AStandOnDutyBesideASlowlyClosingTrackEnds) {
+  const SimResult capped = simulate(realisticRandomEncounter(969, "", true), "astar", "proposed");
+  EXPECT_TRUE(capped.reached_goal) << capped.message;
+  EXPECT_LT(capped.sailing_time, 300.0);
+  const SimResult uncapped =
+      simulate(realisticRandomEncounter(969, "planner: {colregs_release_max: 10000}\n", true), "astar", "proposed");
+  EXPECT_FALSE(uncapped.reached_goal);
 }
 
 }  // namespace

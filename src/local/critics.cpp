@@ -317,7 +317,11 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     // seconds: random encounter 91 of seed 1 collided when the full doubt delayed the action).
     const double time_left = std::clamp(closestApproach(rel, w).tcpa / std::max(th.standon_act_tcpa, 1e-9), 0.0, 1.0);
     const double dcpa_doubt = dcpaSigma(rel, w, s.position_sigma, s.velocity_sigma) * time_left;
-    const LatchMargins margins{.release_after = params_.colregs_release_sigmas * tcpa_sigma,
+    // The release margin is capped: alongside a ship at a similar speed the TCPA's doubt runs to
+    // minutes, and the duty never ended (random encounter 969 of seed 1, 3-DOF: the own ship kept
+    // its stand-on course beside TS1 until the time limit, 4 km past the goal).
+    const LatchMargins margins{.release_after = std::min(params_.colregs_release_sigmas * tcpa_sigma,
+                                                         params_.colregs_release_max),
                                .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
                                .act_range = params_.colregs_act_sigmas * s.position_sigma,
                                .act_dcpa = params_.colregs_act_dcpa_sigmas * dcpa_doubt,
