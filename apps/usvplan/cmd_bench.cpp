@@ -206,30 +206,23 @@ std::vector<std::string> variants(const std::string& text, const std::vector<std
   return splitList(text);
 }
 
-/// --emit DIR: the set's scenario files, as the benchmark runs them; with `--sensing realistic`
-/// each with the sensing block (and seed) of its realistic runs, so a failed run replays.
+/// --emit DIR: the set's scenario files, each the text its runs simulate (with `--sensing
+/// realistic` the sensing block and seed, with --planner-param the planner block), so a failed
+/// run replays; one file per encounter, so one sensing variant.
 int emitScenarios(const BenchOptions& o, const bench::EncounterBenchOptions& options) {
   if (options.sensing.size() != 1)
     throw InputError("", "--sensing", "--emit writes one file per encounter: give one sensing variant, perfect or realistic");
-  const bool realistic = options.sensing.front() == "realistic";
-  auto yamlOptions = [&](const std::string& set, std::uint64_t encounter) {
-    study::YamlOptions y;
-    if (realistic) y.sensing_seed = bench::encounterSensingSeed(set, encounter, options.seed);
-    return y;
-  };
   const fs::path dir = outputDir(o.emit);
   std::size_t written = 0;
-  if (options.set == "imazu" || options.set == "all")
-    for (int n = 1; n <= study::kImazuProblems; ++n, ++written)
-      writeFile(dir / (study::imazuName(n) + ".yaml"),
-                study::encounterYaml(study::imazuProblem(n), yamlOptions("imazu", static_cast<std::uint64_t>(n))));
-  if (options.set == "random" || options.set == "all")
-    for (int i = 0; i < options.count; ++i, ++written) {
-      const study::EncounterDesign d = study::randomEncounter(options.seed, static_cast<std::uint64_t>(i));
-      writeFile(dir / (d.name + ".yaml"), study::encounterYaml(d, yamlOptions("random", static_cast<std::uint64_t>(i))));
-    }
+  for (const bench::EncounterJob& job : bench::encounterJobs(options)) {
+    if (job.local != options.locals.front() || job.model != options.models.front()) continue;  // one per encounter
+    const std::string name = job.set == "imazu" ? study::imazuName(static_cast<int>(job.encounter))
+                                                : study::randomEncounter(options.seed, job.encounter).name;
+    writeFile(dir / (name + ".yaml"), bench::encounterScenarioText(job, options));
+    ++written;
+  }
   std::cout << fmt::format("wrote {} scenario file(s) to {}{}\n", written, dir.string(),
-                           realistic ? " (with the realistic sensing block)" : "");
+                           options.sensing.front() == "realistic" ? " (with the realistic sensing block)" : "");
   return 0;
 }
 
@@ -251,10 +244,10 @@ int runEncounters(const BenchOptions& o) {
   }
   options.shard = bench::parseShard(o.shard);
   bench::checkEncounterOptions(options);
-  if (!o.emit.empty()) return emitScenarios(o, options);
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   options.imazu_dir = bench::findScenesDir(o.scenes.empty() ? std::nullopt : std::optional<fs::path>(o.scenes), exe) / "imazu";
+  if (!o.emit.empty()) return emitScenarios(o, options);
   std::optional<fs::path> dir;
   if (!o.out.empty()) dir = outputDir(o.out);
   ProgressBar bar("encounters");
