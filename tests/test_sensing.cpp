@@ -373,6 +373,7 @@ Convergence convergence(double accel_psd) {
   SensorModel sensors(spec, ships);
   TrackerParams p;
   p.track_accel_psd = accel_psd;
+  p.track_steady_accel_psd = accel_psd;  // the single filter (the IMM: tests/test_tracker_imm.cpp)
   ShipTracker tracker(p);
   std::vector<ShipReport> inbox;
   double early_sq = 0, late_sq = 0, late_v_sq = 0;
@@ -499,24 +500,32 @@ TEST(ShipTracker, LateReportsAreFilteredInTheirPlace) {
     else
       reports.push_back(radarReport(0, t, s.position + n * 15.0));
   }
-  ShipTracker in_order;
-  for (const ShipReport& r : reports) in_order.add(r);
-  // The same reports, each AIS one received 6 s late (after two radar detections).
-  std::vector<ShipReport> arrival = reports;
-  for (ShipReport& r : arrival) r.t_received = r.t_valid + (r.sensor == SensorKind::Ais ? 6.0 : 0.0);
-  std::stable_sort(arrival.begin(), arrival.end(),
-                   [](const ShipReport& a, const ShipReport& b) { return a.t_received < b.t_received; });
-  ShipTracker late;
-  int reordered = 0;
-  for (const ShipReport& r : arrival) reordered += late.add(r) == ReportUse::Reordered ? 1 : 0;
-  EXPECT_GE(reordered, 9);
-  const auto a = in_order.predict(0, 100.0), b = late.predict(0, 100.0);
-  ASSERT_TRUE(a && b);
-  EXPECT_NEAR(a->position.x, b->position.x, 1e-9);
-  EXPECT_NEAR(a->position.y, b->position.y, 1e-9);
-  EXPECT_NEAR(a->velocity.x, b->velocity.x, 1e-12);
-  EXPECT_NEAR(a->velocity.y, b->velocity.y, 1e-12);
-  EXPECT_NEAR(a->position_sigma, b->position_sigma, 1e-12);
+  // Both trackers: the single filter and the IMM (which re-runs from the belief before the late
+  // report, both modes and their probabilities).
+  TrackerParams single;
+  single.track_steady_accel_psd = single.track_accel_psd;
+  for (const TrackerParams& params : {single, TrackerParams{}}) {
+    SCOPED_TRACE(params.track_steady_accel_psd < params.track_accel_psd ? "IMM" : "single filter");
+    ShipTracker in_order(params);
+    for (const ShipReport& r : reports) in_order.add(r);
+    // The same reports, each AIS one received 6 s late (after two radar detections).
+    std::vector<ShipReport> arrival = reports;
+    for (ShipReport& r : arrival) r.t_received = r.t_valid + (r.sensor == SensorKind::Ais ? 6.0 : 0.0);
+    std::stable_sort(arrival.begin(), arrival.end(),
+                     [](const ShipReport& a, const ShipReport& b) { return a.t_received < b.t_received; });
+    ShipTracker late(params);
+    int reordered = 0;
+    for (const ShipReport& r : arrival) reordered += late.add(r) == ReportUse::Reordered ? 1 : 0;
+    EXPECT_GE(reordered, 9);
+    const auto a = in_order.predict(0, 100.0), b = late.predict(0, 100.0);
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(a->position.x, b->position.x, 1e-9);
+    EXPECT_NEAR(a->position.y, b->position.y, 1e-9);
+    EXPECT_NEAR(a->velocity.x, b->velocity.x, 1e-12);
+    EXPECT_NEAR(a->velocity.y, b->velocity.y, 1e-12);
+    EXPECT_NEAR(a->position_sigma, b->position_sigma, 1e-12);
+    EXPECT_NEAR(a->velocity_sigma, b->velocity_sigma, 1e-12);
+  }
 
   // Older than the reorder window before the newest report: not used.
   TrackerParams p;
@@ -581,8 +590,10 @@ TEST(Sensing, PlannerSeesTheTracksNeverTheTruth) {
   }
   EXPECT_FALSE(ais_before_first_report);
   EXPECT_GT(seen, 100);
-  // Once out of range the dark ship's track runs on at constant velocity: each step's
-  // prediction is the last one moved by its velocity, whatever the ship really did.
+  // Once out of range the dark ship's track runs on at constant velocity, whatever the ship
+  // really did: each step's prediction is the last one moved by its velocity. (With the IMM each
+  // mode coasts so; the mixture's velocity drifts slowly between the modes' as their predicted
+  // probabilities even out, by under 1 mm/s a step.)
   ASSERT_GT(dark.size(), 100u) << "the dark ship was not tracked to the drop time";
   const double t_end = dark.back().first;
   EXPECT_GT(t_end, 90.0);
@@ -591,8 +602,8 @@ TEST(Sensing, PlannerSeesTheTracksNeverTheTruth) {
     const auto& [t0, a] = dark[k - 1];
     const auto& [t1, b] = dark[k];
     if (t0 < 30.0) continue;  // radar detections may still come in until about 20 s
-    EXPECT_EQ(a.velocity, b.velocity) << "t = " << t1;
-    EXPECT_NEAR(distance(b.position, a.position + a.velocity * (t1 - t0)), 0.0, 1e-6) << "t = " << t1;
+    EXPECT_LT(distance(a.velocity, b.velocity), 1e-3) << "t = " << t1;
+    EXPECT_NEAR(distance(b.position, a.position + a.velocity * (t1 - t0)), 0.0, 1e-3) << "t = " << t1;
     ++coasting;
   }
   EXPECT_GT(coasting, 100);

@@ -5,11 +5,22 @@
 //   F(dt) = [1 dt; 0 1],   Q(dt) = q [dt^3/3 dt^2/2; dt^2/2 dt]
 // AIS measures [x y vx vy] (H = I), radar [x y] (H = [I 0]). Updates use the Joseph form,
 // which keeps P symmetric and positive definite whatever the rounding.
+//
+// With track_steady_accel_psd below track_accel_psd a track is an interacting multiple model
+// (IMM, ibid. sec. 11.6.6) of two such filters: a steady mode (a ship holding its course and
+// speed, small q) and a manoeuvring mode (q = track_accel_psd). Why: one filter must choose
+// between averaging the reports of a ship that holds course (small q) and following one that
+// turns (large q); at sea most ships hold course most of the time, and the planner's doubt
+// about a track (its sigmas) is what decides Rules 17 and 15 on a track. The mode switches with
+// probability 1 - exp(-dt / track_mode_sojourn) between reports (a Markov chain in continuous
+// time, so irregular report intervals are handled), and the modes' likelihoods decide which is
+// believed. Otherwise a track is the single filter, exactly as before the IMM.
 #include "usvplan/local/ship_tracker.hpp"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <map>
@@ -28,8 +39,8 @@ constexpr double kMinVelocitySigma = 1e-4;  // m/s
 constexpr std::size_t kMaxKept = 1024;
 
 struct State {
-  Vector4 x;
-  Matrix4 P;
+  Vector4 x{Vector4::Zero()};
+  Matrix4 P{Matrix4::Zero()};
   double t{0};
 };
 
@@ -47,14 +58,22 @@ State predictState(const State& s, double t, double q) {
   return {F * s.x, F * s.P * F.transpose() + Q, t};
 }
 
+/// The Kalman update; `log_likelihood` (if given) receives log N(innovation; 0, S), which the
+/// IMM weighs its modes by.
 template <int M>
 State updateState(const State& s, const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, 4>& H,
-                  const Eigen::Matrix<double, M, M>& R) {
+                  const Eigen::Matrix<double, M, M>& R, double* log_likelihood = nullptr) {
   const Eigen::Matrix<double, M, M> S = H * s.P * H.transpose() + R;
-  const Eigen::Matrix<double, 4, M> K = s.P * H.transpose() * S.inverse();
+  const Eigen::Matrix<double, M, M> S_inv = S.inverse();
+  const Eigen::Matrix<double, 4, M> K = s.P * H.transpose() * S_inv;
   const Matrix4 I_KH = Matrix4::Identity() - K * H;
+  const Eigen::Matrix<double, M, 1> innovation = z - H * s.x;
+  if (log_likelihood) {
+    constexpr double kLog2Pi = 1.8378770664093453;
+    *log_likelihood = -0.5 * (innovation.dot(S_inv * innovation) + std::log(S.determinant()) + M * kLog2Pi);
+  }
   State out;
-  out.x = s.x + K * (z - H * s.x);
+  out.x = s.x + K * innovation;
   out.P = I_KH * s.P * I_KH.transpose() + K * R * K.transpose();
   out.t = s.t;
   return out;
@@ -69,7 +88,7 @@ double velocityVar(const ShipReport& r) {
   return s * s;
 }
 
-/// A track's first state: the report itself, velocity unknown (zero, wide) for radar.
+/// One filter's first state: the report itself, velocity unknown (zero, wide) for radar.
 State initialState(const ShipReport& r, const TrackerParams& p) {
   State s;
   s.t = r.t_valid;
@@ -86,39 +105,135 @@ State initialState(const ShipReport& r, const TrackerParams& p) {
   return s;
 }
 
-/// `prior` (nullopt: no track yet) brought to the report's time and updated with it.
-State filterReport(const std::optional<State>& prior, const ShipReport& r, const TrackerParams& p) {
-  if (!prior) return initialState(r, p);
-  const State s = predictState(*prior, r.t_valid, p.track_accel_psd);
+/// `s`, already predicted to the report's time, updated with it.
+State updateWith(const State& s, const ShipReport& r, double* log_likelihood) {
   if (r.velocity) {
     const Vector4 z(r.position.x, r.position.y, r.velocity->x, r.velocity->y);
     Matrix4 R = Matrix4::Zero();
     R(0, 0) = R(1, 1) = positionVar(r);
     R(2, 2) = R(3, 3) = velocityVar(r);
-    return updateState<4>(s, z, Matrix4::Identity(), R);
+    return updateState<4>(s, z, Matrix4::Identity(), R, log_likelihood);
   }
   const Eigen::Vector2d z(r.position.x, r.position.y);
   Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
   H(0, 0) = H(1, 1) = 1.0;
   const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * positionVar(r);
-  return updateState<2>(s, z, H, R);
+  return updateState<2>(s, z, H, R, log_likelihood);
+}
+
+/// What a track believes: one filter state per mode and the modes' probabilities. One mode is
+/// the plain filter; two are the IMM's steady (0) and manoeuvring (1) modes.
+struct Belief {
+  std::array<State, 2> mode;
+  std::array<double, 2> mu{1.0, 0.0};
+  int modes{1};
+
+  double t() const { return mode[0].t; }
+};
+
+bool usesImm(const TrackerParams& p) { return p.track_steady_accel_psd < p.track_accel_psd; }
+
+double modeAccelPsd(const TrackerParams& p, const Belief& b, int j) {
+  return b.modes == 2 && j == 0 ? p.track_steady_accel_psd : p.track_accel_psd;
+}
+
+/// The IMM's interaction step brought to time t: each mode's filter started from the mixture
+/// the mode-switch chain gives over t - b.t() and predicted to t, with the modes' probabilities
+/// as the chain predicts them before any measurement at t (ibid. sec. 11.6.6, steps 1-2).
+Belief mixAndPredict(const Belief& b, double t, const TrackerParams& p) {
+  Belief out = b;
+  if (b.modes == 1) {
+    out.mode[0] = predictState(b.mode[0], t, p.track_accel_psd);
+    return out;
+  }
+  const double dt = std::max(t - b.t(), 0.0);
+  const double stay = std::exp(-dt / p.track_mode_sojourn);
+  const double pi[2][2] = {{stay, 1.0 - stay}, {1.0 - stay, stay}};  // pi[i][j]: from mode i to j
+  for (int j = 0; j < 2; ++j) {
+    const double c = pi[0][j] * b.mu[0] + pi[1][j] * b.mu[1];
+    out.mu[j] = c;
+    State mixed;
+    mixed.t = b.t();
+    mixed.x = Vector4::Zero();
+    mixed.P = Matrix4::Zero();
+    if (c <= 0.0) {  // unreachable with both probabilities in (0, 1); the mode is kept as it was
+      mixed = b.mode[j];
+    } else {
+      for (int i = 0; i < 2; ++i) mixed.x += (pi[i][j] * b.mu[i] / c) * b.mode[i].x;
+      for (int i = 0; i < 2; ++i) {
+        const Vector4 d = b.mode[i].x - mixed.x;
+        mixed.P += (pi[i][j] * b.mu[i] / c) * (b.mode[i].P + d * d.transpose());
+      }
+    }
+    out.mode[j] = predictState(mixed, t, modeAccelPsd(p, b, j));
+  }
+  return out;
+}
+
+/// The modes combined into one estimate: the mixture's mean and covariance (its spread counted).
+State combined(const Belief& b) {
+  if (b.modes == 1) return b.mode[0];
+  State s;
+  s.t = b.t();
+  s.x = b.mu[0] * b.mode[0].x + b.mu[1] * b.mode[1].x;
+  s.P = Matrix4::Zero();
+  for (int j = 0; j < 2; ++j) {
+    const Vector4 d = b.mode[j].x - s.x;
+    s.P += b.mu[j] * (b.mode[j].P + d * d.transpose());
+  }
+  return s;
+}
+
+/// A track's first belief: the report itself, velocity unknown (zero, wide) for radar; with
+/// the IMM, both modes start there, equally likely (the chain's stationary split).
+Belief initialBelief(const ShipReport& r, const TrackerParams& p) {
+  Belief b;
+  b.mode[0] = b.mode[1] = initialState(r, p);
+  if (usesImm(p)) {
+    b.modes = 2;
+    b.mu = {0.5, 0.5};
+  }
+  return b;
+}
+
+/// `prior` (nullopt: no track yet) brought to the report's time and updated with it.
+Belief filterReport(const std::optional<Belief>& prior, const ShipReport& r, const TrackerParams& p) {
+  if (!prior) return initialBelief(r, p);
+  Belief b = mixAndPredict(*prior, r.t_valid, p);
+  if (b.modes == 1) {
+    b.mode[0] = updateWith(b.mode[0], r, nullptr);
+    return b;
+  }
+  std::array<double, 2> ll{};
+  for (int j = 0; j < 2; ++j) b.mode[j] = updateWith(b.mode[j], r, &ll[j]);
+  // mu_j proportional to likelihood_j c_j, in logs so that a far-off report underflows neither.
+  const double top = std::max(ll[0], ll[1]);
+  std::array<double, 2> w{};
+  for (int j = 0; j < 2; ++j) w[j] = b.mu[j] * std::exp(ll[j] - top);
+  const double sum = w[0] + w[1];
+  if (sum > 0.0 && std::isfinite(sum)) {
+    // A floor keeps either mode able to come back (a probability of exactly 0 would stay 0).
+    constexpr double kMinModeProbability = 1e-6;
+    for (int j = 0; j < 2; ++j) b.mu[j] = std::clamp(w[j] / sum, kMinModeProbability, 1.0 - kMinModeProbability);
+  }
+  return b;
 }
 
 /// A report and the track's state after it.
 struct Step {
   ShipReport report;
-  State after;
+  Belief after;
 };
 
 /// One ship's track: its recent reports in time-of-validity order, each with the state after
 /// it, and the state before the oldest of them (nullopt while the track's first report is
 /// still kept: the track began with it).
 struct Track {
-  std::optional<State> before;
+  std::optional<Belief> before;
   std::deque<Step> steps;  // never empty
 
   double newest() const { return steps.back().report.t_valid; }
-  const State& state() const { return steps.back().after; }
+  const Belief& state() const { return steps.back().after; }
 
   /// Forgets the reports that left the window; the oldest forgotten becomes `before`.
   void commit(double window) {
@@ -144,7 +259,7 @@ ReportUse ShipTracker::add(const ShipReport& r) {
   auto it = impl_->tracks.find(r.ship);
   if (it == impl_->tracks.end()) {
     Track track;
-    track.steps.push_back({r, initialState(r, params_)});
+    track.steps.push_back({r, initialBelief(r, params_)});
     impl_->tracks.emplace(r.ship, std::move(track));
     return ReportUse::Started;
   }
@@ -159,10 +274,10 @@ ReportUse ShipTracker::add(const ShipReport& r) {
   if (tau < track.newest() - params_.track_reorder_window) return ReportUse::Discarded;
   const auto place = std::upper_bound(track.steps.begin(), track.steps.end(), tau,
                                       [](double t, const Step& s) { return t < s.report.t_valid; });
-  if (place == track.steps.begin() && track.before && tau < track.before->t) return ReportUse::Discarded;
+  if (place == track.steps.begin() && track.before && tau < track.before->t()) return ReportUse::Discarded;
   const auto k = static_cast<std::size_t>(place - track.steps.begin());
-  std::optional<State> s = k == 0 ? track.before : std::optional<State>(track.steps[k - 1].after);
-  track.steps.insert(place, Step{r, State{}});
+  std::optional<Belief> s = k == 0 ? track.before : std::optional<Belief>(track.steps[k - 1].after);
+  track.steps.insert(place, Step{r, Belief{}});
   for (std::size_t j = k; j < track.steps.size(); ++j) {
     track.steps[j].after = filterReport(s, track.steps[j].report, params_);
     s = track.steps[j].after;
@@ -187,8 +302,8 @@ std::vector<std::size_t> ShipTracker::dropStale(double t) {
 std::optional<TrackEstimate> ShipTracker::predict(std::size_t ship, double t) const {
   const auto it = impl_->tracks.find(ship);
   if (it == impl_->tracks.end()) return std::nullopt;
-  const State& last = it->second.state();
-  const State s = predictState(last, std::max(t, last.t), params_.track_accel_psd);
+  const Belief& last = it->second.state();
+  const State s = combined(mixAndPredict(last, std::max(t, last.t()), params_));
   TrackEstimate e;
   e.ship = ship;
   e.t = s.t;
