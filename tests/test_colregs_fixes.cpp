@@ -161,7 +161,10 @@ TEST(ColregsFixes, AStandOnVesselHoldsOnWhileTheTrackedCollisionCourseIsInDoubt)
   for (const std::uint64_t i : {14u, 126u}) {
     SCOPED_TRACE(i);
     EXPECT_TRUE(compliantWith(simulate(realisticRandomEncounter(i), "astar", "proposed"), "TS1"));
-    const Scenario without = realisticRandomEncounter(i, "planner: {colregs_act_dcpa_sigmas: 0}\n");
+    // The IMM's surer tracks (track_steady_accel_psd) keep it from happening too: without the
+    // doubt it fails with the single filter the fix was made for.
+    const Scenario without =
+        realisticRandomEncounter(i, "planner: {colregs_act_dcpa_sigmas: 0, track_steady_accel_psd: 0.05}\n");
     EXPECT_FALSE(compliantWith(simulate(without, "astar", "proposed"), "TS1"));
   }
 }
@@ -183,14 +186,30 @@ TEST(ColregsFixes, AHeadOnVesselHoldsItsClearCourseInsteadOfARoundTurn) {
 
 // Alongside a ship at nearly its speed a track's TCPA doubt runs to minutes, and a release margin
 // of 3 sigma kept the stand-on duty (and its course) until the time limit, 4 km past the goal
-// (random encounter 969 of seed 1, 3-DOF). colregs_release_max caps it.
+// (random encounter 969 of seed 1, 3-DOF, with the single filter; the IMM's TCPA doubt is
+// smaller and ends it too). colregs_release_max caps it.
 TEST(ColregsFixes, AStandOnDutyBesideASlowlyClosingTrackEnds) {
   const SimResult capped = simulate(realisticRandomEncounter(969, "", true), "astar", "proposed");
   EXPECT_TRUE(capped.reached_goal) << capped.message;
   EXPECT_LT(capped.sailing_time, 300.0);
   const SimResult uncapped =
-      simulate(realisticRandomEncounter(969, "planner: {colregs_release_max: 10000}\n", true), "astar", "proposed");
+      simulate(realisticRandomEncounter(969, "planner: {colregs_release_max: 10000, track_steady_accel_psd: 0.05}\n", true),
+               "astar", "proposed");
   EXPECT_FALSE(uncapped.reached_goal);
+}
+
+// Turning back to the route after a give-way, the vessel turned 45 deg to port toward a ship
+// 270 m off, just beyond colregs_range and clear on the present course; the turn made it a
+// crossing at 13 s from the CPA, and with the 3-DOF hull they collided (random encounter 180 of
+// seed 1, realistic sensing). colregs_new_risk_range keeps such a turn from making a new risk.
+TEST(ColregsFixes, NoTurnBackToTheRouteMakesANewRisk) {
+  const SimResult with = simulate(realisticRandomEncounter(180, "", true), "astar", "proposed");
+  EXPECT_EQ(with.collisions, 0);
+  EXPECT_TRUE(with.reached_goal) << with.message;
+  EXPECT_TRUE(compliantWith(with, "TS1"));
+  const SimResult without =
+      simulate(realisticRandomEncounter(180, "planner: {colregs_new_risk_range: 0}\n", true), "astar", "proposed");
+  EXPECT_EQ(without.collisions, 1);
 }
 
 }  // namespace

@@ -165,6 +165,17 @@ struct Pass {
   double bearing{0};  ///< rad, the ship from our bow at the pass (> 0: on our port side)
 };
 
+/// A ship (one with no duty, for the no-new-risk rule) under way, within `range` and clear on
+/// the present course by a margin, so that a course a hair off the present one is not taken for
+/// a new risk.
+bool clearOnThePresentCourse(Vec2 rel, Vec2 rel_velocity, const ObservedShip& ship, const ColregsThresholds& th,
+                             double range) {
+  constexpr double kClearMargin = 1.25;  // the present CPA clears dcpa_safe by a quarter
+  if (range <= 0.0 || rel.norm() > range || ship.velocity.norm() < th.min_ship_speed) return false;
+  const ClosestApproach cpa = closestApproach(rel, rel_velocity);
+  return cpa.tcpa <= 0.0 || cpa.tcpa >= th.tcpa_max || cpa.dcpa >= kClearMargin * th.dcpa_safe;
+}
+
 Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_min, double tcpa_max) {
   Pass p;
   double best2 = std::numeric_limits<double>::infinity();
@@ -305,6 +316,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const double u = std::max(ctx.own.u, 1e-3);
     resume_v = Vec2::polar(u, crabHeading(current, los.normalized(), u)) + current;
   }
+  std::vector<std::size_t> latent;  // ships with no duty that a turn could make a risk of
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
     // A track's TCPA is uncertain by tcpaSigma (its position and, more, its velocity error):
@@ -336,7 +348,9 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       if (e.last.cpa.tcpa > 0.0) giving_way_to_an_unpassed_ship = true;
     }
     switch (e.type) {
-      case EncounterType::None: continue;
+      case EncounterType::None:
+        if (clearOnThePresentCourse(rel, w, s, th, params_.colregs_new_risk_range)) latent.push_back(i);
+        continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;
         starboard_only = true;
@@ -411,6 +425,20 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       case EncounterType::Overtaken: apply("Rule 17(b) action", ship.name, clear); break;
       case EncounterType::Overtaking: apply("keep clear", ship.name, clear); break;
       case EncounterType::None: break;
+    }
+  }
+  // Rules 7 and 8: no turn into a new risk of collision. A ship with no duty, whose present CPA
+  // is clear, must not be made an encounter by our own turn: turning back to the route after
+  // another duty did so (random encounter 180 of seed 1, 3-DOF: a 45 deg port turn toward a
+  // ship 270 m off, just beyond colregs_range, latched it at 13 s from the CPA; they collided).
+  // Not while a stand-on ship is latched: keeping its course and speed (Rule 17(a)) comes first,
+  // and filtering its course-keeping samples broke it by a few degrees (Imazu 19 and 21).
+  if (standing.empty()) {
+    for (const std::size_t i : latent) {
+      const ObservedShip& ship = ctx.ships[i];
+      apply("no new risk", ship.name, [&](const Candidate& c) {
+        return predictedPass(c, ship, kInf, th.tcpa_max).distance >= th.dcpa_safe;
+      });
     }
   }
   if (!acting.empty()) {
