@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -158,4 +159,62 @@ TEST(TrackerImm, AFarOffReportNeitherUnderflowsNorSticks) {
   ASSERT_TRUE(e);
   EXPECT_TRUE(std::isfinite(e->position.x) && std::isfinite(e->position.y) && std::isfinite(e->velocity_sigma));
   EXPECT_LT(std::abs(e->position.y), 200.0);
+}
+
+namespace {
+
+/// Mean normalised estimation error squared of a ship holding course, over `seeds` sensor
+/// seeds from t = 60 s to 200 s: position (two axes, so 2 for a consistent track) and velocity.
+struct Consistency {
+  double position{0};
+  double velocity{0};
+};
+
+Consistency consistency(bool ais, int seeds) {
+  double np = 0, nv = 0, n = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Ship ship;
+    ship.name = "steady";
+    ship.track = ShipTrack::constantVelocity({0, 0}, {0.03, -4.4});
+    ship.ais = ais;
+    ShipTraffic ships{ship};
+    SensingSpec spec;
+    spec.seed = static_cast<std::uint64_t>(seed);
+    spec.ais.interval = 10.0;
+    if (!ais) spec.radar = RadarSensingSpec{};
+    SensorModel sensors(spec, ships);
+    ShipTracker tracker(imm());
+    std::vector<ShipReport> inbox;
+    for (long k = 0; k <= 2000; ++k) {
+      const double t = 0.1 * static_cast<double>(k);
+      inbox.clear();
+      sensors.receive(t, {0, 0}, inbox);
+      for (const ShipReport& r : inbox) tracker.add(r);
+      const auto e = tracker.predict(0, t);
+      if (!e || t < 60.0) continue;
+      const ShipState truth = ship.at(t);
+      np += (e->position - truth.position).squaredNorm() / (e->position_sigma * e->position_sigma);
+      nv += (e->velocity - truth.velocity).squaredNorm() / (e->velocity_sigma * e->velocity_sigma);
+      n += 1;
+    }
+  }
+  EXPECT_GT(n, 0);
+  return {np / n, nv / n};
+}
+
+}  // namespace
+
+// The planner's margins (dwa_track_sigmas, the Rule 17(b) and release margins) are in the
+// track's own sigmas: they are only as safe as those sigmas are honest. A track that claims
+// 7 m and is 25 m off (random encounter 123 of seed 1, radar only, once) must be the rare tail,
+// not the rule: averaged over seeds the error matches what the track states, or is smaller.
+TEST(TrackerImm, StatesAnHonestUncertaintyForAShipHoldingCourse) {
+  for (const bool ais : {false, true}) {
+    const Consistency c = consistency(ais, 100);
+    std::cout << (ais ? "AIS" : "radar only") << ": mean NEES position " << c.position << " (2 = consistent), velocity "
+              << c.velocity << "\n";
+    EXPECT_LT(c.position, 3.0) << "overconfident position sigma";
+    EXPECT_GT(c.position, 0.5) << "position sigma far too cautious";
+    EXPECT_LT(c.velocity, 3.0) << "overconfident velocity sigma";
+  }
 }
