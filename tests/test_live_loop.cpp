@@ -281,6 +281,21 @@ TEST(LiveLoop, ReplayOfTheLogReproducesEveryDecisionBitForBit) {
   EXPECT_GT(differ.first_difference_line, 1u);
   EXPECT_NE(differ.message.find("differ first at line"), std::string::npos);
 }
+
+TEST(LiveLoop, ReplayRefusesALogLineThatIsJsonButNoRecord) {
+  // An array, or a "class" that is not a string: json's value() threw its type_error out of
+  // the replay; it is an InputError that names the line.
+  const auto make = [](const LoopStart&) -> std::unique_ptr<VoyageLoop> { return nullptr; };
+  for (const std::string log : {"[1, 2]\n", "{\"class\": 7}\n"}) {
+    std::istringstream in(log);
+    try {
+      replayLog(in, "log", make);
+      ADD_FAILURE() << "accepted " << log;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("does not begin with a LOOP.START record"), std::string::npos) << e.what();
+    }
+  }
+}
 #endif
 
 // ---------------------------------------------------------------------------------------------

@@ -463,6 +463,14 @@ TEST(NetcdfReader, RefusesLatLonWithoutOriginAndGridsElsewhere) {
 // ---------------------------------------------------------------------------------------------
 // Coastlines
 
+TEST(CoastlineReader, RefusesAFeatureWhoseTypeIsNotAString) {
+  // Found by fuzz_geojson in CI: a feature's "type" is an object; json's value("type", "") threw
+  // its type_error out of the reader instead of an InputError.
+  const fs::path gj = fs::path(USVPLAN_SOURCE_DIR) / "tests/data/fuzz-regressions/geojson/feature-type-not-a-string.geojson";
+  const std::string why = refusal([&] { readCoastline(gj, kArea, LocalProjection(kOslo), {}); });
+  EXPECT_NE(why.find("features[1]: expected a Feature"), std::string::npos) << why;
+}
+
 TEST(CoastlineReader, GeoJsonPolygonsClippedAndProjected) {
   const LocalProjection proj(kOslo);
   CoastlineOptions o;

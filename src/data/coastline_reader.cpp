@@ -236,7 +236,8 @@ void readGeoJson(Reading& rd, const std::filesystem::path& path) {
   if (rd.units == CoordinateUnits::Auto) rd.units = CoordinateUnits::Degrees;  // RFC 7946: WGS84 lon/lat
   const std::string type = doc["type"].get<std::string>();
   auto feature = [&](const json& f, const std::string& where) {
-    if (!f.is_object() || f.value("type", "") != "Feature") rd.fail(where, "expected a Feature");
+    // Not f.value("type", ""): it throws json's type_error when "type" is there but not a string.
+    if (!f.is_object() || !f.contains("type") || f["type"] != "Feature") rd.fail(where, "expected a Feature");
     if (!f.contains("geometry")) rd.fail(where, "Feature has no geometry member");
     jsonGeometry(rd, where + ".geometry", f["geometry"]);
   };

@@ -438,7 +438,9 @@ ReplayOutcome replayLog(std::istream& in, const std::string& file,
     } catch (const std::exception& e) {
       throw InputError(file, fmt::format("line {}", n), std::string("not JSON: ") + e.what());
     }
-    const std::string cls = j.value("class", "");
+    // Not j.value("class", ""): it throws json's type_error on a line that is an array, or whose
+    // "class" is not a string.
+    const std::string cls = j.is_object() && j.contains("class") && j["class"].is_string() ? j["class"].get<std::string>() : "";
     try {
       if (cls == "LOOP.START") {
         LoopStart s;
