@@ -258,7 +258,8 @@ bool readCommand(const std::string& datagram, const VesselState& own, const Vess
         const auto j = nlohmann::json::parse(line);
         if (j.value("class", "") != "USVPLAN.CMD") continue;
         out.command = {j.at("speed").get<double>(), j.at("r").get<double>()};
-        mode = j.value("mode", std::string("A")).front();
+        const std::string m = j.value("mode", std::string("A"));
+        mode = m.empty() ? 'A' : m.front();  // "" is no mode: front() of it is undefined
         out.note = j.value("note", "");
         // The loop's stop at the goal (its note; "arrived" is APB's arrival circle of the waypoint).
         out.arrived = out.arrived || out.note.rfind("safe state: at the goal", 0) == 0;
