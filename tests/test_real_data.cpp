@@ -677,6 +677,25 @@ TEST(AisReader, StartTimeAndMaxShips) {
   EXPECT_EQ(t.mmsi[1], "257000002");
 }
 
+TEST(AisReader, SkipsAReportTooFarFromTheOriginToProject) {
+  // Found by fuzz_ais in CI: a report 95 deg of longitude from the origin, where the transverse
+  // Mercator gives infinity; with the glitch filter off it made the ship's track infinite.
+  const fs::path dir = scratch();
+  spit(dir / "far.csv",
+       "MMSI,BaseDateTime,LAT,LON\n1,2024-01-01T00:00:00,0.88,105.69\n1,2024-01-01T00:05:00,59.89,10.6\n"
+       "1,2024-01-01T00:10:00,59.90,10.6\n");
+  AisOptions o;
+  o.max_speed = 0;  // no glitch filter: the far report is not dropped as a jump
+  const AisTraffic t = readAis(dir / "far.csv", LocalProjection(kOslo), kArea, o);
+  ASSERT_EQ(t.ships.size(), 1u);
+  EXPECT_EQ(t.ships[0].track.times(), (std::vector<double>{0, 300}));
+  for (const double at : {-100.0, 0.0, 600.0}) EXPECT_TRUE(t.ships[0].at(at).position.finite()) << at;
+  const bool noted = std::any_of(t.notes.begin(), t.notes.end(), [](const std::string& n) {
+    return n.find("1 reports too far from the origin to project skipped") != std::string::npos;
+  });
+  EXPECT_TRUE(noted) << ::testing::PrintToString(t.notes);
+}
+
 TEST(AisReader, RefusesAMissingColumnAndBadValues) {
   const fs::path dir = scratch();
   spit(dir / "nolat.csv", "MMSI,BaseDateTime,LON,SOG\n1,2024-01-01T00:00:00,10.6,3\n");

@@ -124,7 +124,7 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
   };
 
   std::map<std::string, Vessel> vessels;
-  std::size_t rows = 0, no_position = 0;
+  std::size_t rows = 0, no_position = 0, unprojectable = 0;
   std::vector<std::string> f;
   while (readRecord(in, f, line)) {
     if (f.size() == 1 && trim(f[0]).empty()) continue;  // blank line
@@ -143,6 +143,13 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
       continue;
     }
     Report r{*when, {*lat, *lon}, projection.toLocal({*lat, *lon}), std::nullopt, std::nullopt, line};
+    // A position beyond the local projection's domain (a transverse Mercator 90 deg of longitude
+    // away) has no local coordinates: PROJ answers infinity, and the ship's track would be
+    // infinite (found by fuzz_ais, with the glitch filter off).
+    if (!r.local.finite()) {
+      ++unprojectable;
+      continue;
+    }
     if (c_sog)
       if (auto s = number(f[*c_sog], "SOG", line); s && *s >= 0.0 && *s < 102.25) r.sog = *s * kKnot;  // 102.3 = n/a
     if (c_cog)
@@ -240,6 +247,8 @@ AisTraffic readAis(const std::filesystem::path& file, const LocalProjection& pro
                                   vessels.size(), out.ships.size(), out.ships.size() == 1 ? "" : "s",
                                   formatUtcTime(t0)));
   if (no_position > 0) out.notes.push_back(fmt::format("ais: {} reports without a position (LAT 91 / LON 181) skipped", no_position));
+  if (unprojectable > 0)
+    out.notes.push_back(fmt::format("ais: {} reports too far from the origin to project skipped", unprojectable));
   if (duplicates > 0)
     out.notes.push_back(fmt::format("ais: {} report{} repeating an instant dropped", duplicates, duplicates == 1 ? "" : "s"));
   if (glitches > 0)
