@@ -613,6 +613,31 @@ TEST(CoastlineReader, ShapefileInMetresIsSimplifiedWithinTolerance) {
             std::string::npos);
 }
 
+TEST(CoastlineReader, ASliverBoostClipsBadlyStaysInsideTheBounds) {
+  // Found by fuzz_shapefile: two edges at x = 500, 1e-11 m apart, running out to 1e161 and 1e282
+  // m. Boost's intersection gave a spike to y = 12 000 m, 8 km beyond the bounds.
+  const fs::path dir = scratch();
+  writeShapefile(dir / "sliver",
+                 {{{{500.0000000019063, -663.99999999999989},
+                    {-500, 500},
+                    {500, 3.2583075614043926e+161},
+                    {500.00000000000614, -3.9614081257132169e+31},
+                    {-500, 1.134503866941668e+282}}}},
+                 false);
+  CoastlineOptions o;
+  o.units = CoordinateUnits::Metres;
+  const Coastline c = readCoastline(dir / "sliver.shp", kArea, LocalProjection(kOslo), o);
+  ASSERT_FALSE(c.land.empty());
+  for (const Polygon& poly : c.land) {
+    ASSERT_GE(poly.size(), 3u);
+    for (const Vec2& v : poly) {
+      EXPECT_TRUE(v.finite());
+      EXPECT_LE(std::abs(v.x), 4000.0 + 1e-6) << v.x << " " << v.y;
+      EXPECT_LE(std::abs(v.y), 4000.0 + 1e-6) << v.x << " " << v.y;
+    }
+  }
+}
+
 TEST(CoastlineReader, S57NeedsGdalMessage) {
   // The refusal a build without GDAL gives an S-57 chart names the build option and the package.
   EXPECT_EQ(s57NeedsGdalMessage(),

@@ -313,7 +313,25 @@ BMulti clip(const Reading& rd, const std::string& where, const BPoly& poly, cons
   } catch (const bg::exception& e) {
     rd.fail(where, fmt::format("cannot be clipped to the bounds ({}): is its ring self-intersecting?", e.what()));
   }
-  return out;
+  // Boost is not robust on a sliver: two edges 1e-11 m apart (found by fuzz_shapefile) came out
+  // as a spike to the margin box, 8 km beyond the bounds. Only a polygon with a vertex outside
+  // the box is cut again, exactly (Sutherland-Hodgman); any other is left as Boost made it.
+  BMulti inside;
+  for (BPoly& piece : out) {
+    const bool beyond = std::any_of(piece.outer().begin(), piece.outer().end(), [&](const BPoint& q) {
+      return q.x() < lo.x || q.x() > hi.x || q.y() < lo.y || q.y() > hi.y;
+    });
+    if (!beyond) {
+      inside.push_back(std::move(piece));
+      continue;
+    }
+    Ring r;
+    for (const BPoint& q : piece.outer()) r.push_back({q.x(), q.y()});
+    if (r.size() > 1 && r.front() == r.back()) r.pop_back();
+    r = clipToBox(std::move(r), lo, hi);
+    if (r.size() >= 3) inside.push_back(toBoost(r));
+  }
+  return inside;
 }
 
 /// Inserts points so that no edge is longer than `step` (in the ring's own units): an edge
