@@ -167,13 +167,12 @@ struct Pass {
 
 /// A ship (one with no duty, for the no-new-risk rule) under way, within `range` and clear on
 /// the present course by a margin, so that a course a hair off the present one is not taken for
-/// a new risk.
-bool clearOnThePresentCourse(Vec2 rel, Vec2 rel_velocity, const ObservedShip& ship, const ColregsThresholds& th,
+/// a new risk. `g`: the geometry the latch has just measured for it.
+bool clearOnThePresentCourse(const EncounterGeometry& g, const ObservedShip& ship, const ColregsThresholds& th,
                              double range) {
   constexpr double kClearMargin = 1.25;  // the present CPA clears dcpa_safe by a quarter
-  if (range <= 0.0 || rel.norm() > range || ship.velocity.norm() < th.min_ship_speed) return false;
-  const ClosestApproach cpa = closestApproach(rel, rel_velocity);
-  return cpa.tcpa <= 0.0 || cpa.tcpa >= th.tcpa_max || cpa.dcpa >= kClearMargin * th.dcpa_safe;
+  if (range <= 0.0 || g.range > range || ship.velocity.norm() < th.min_ship_speed) return false;
+  return g.cpa.tcpa <= 0.0 || g.cpa.tcpa >= th.tcpa_max || g.cpa.dcpa >= kClearMargin * th.dcpa_safe;
 }
 
 Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_min, double tcpa_max) {
@@ -349,7 +348,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     }
     switch (e.type) {
       case EncounterType::None:
-        if (clearOnThePresentCourse(rel, w, s, th, params_.colregs_new_risk_range)) latent.push_back(i);
+        if (clearOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range)) latent.push_back(i);
         continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;

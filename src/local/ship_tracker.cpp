@@ -137,6 +137,19 @@ double modeAccelPsd(const TrackerParams& p, const Belief& b, int j) {
   return b.modes == 2 && j == 0 ? p.track_steady_accel_psd : p.track_accel_psd;
 }
 
+/// The modes weighted into one Gaussian: the weighted mean, and the covariance with the
+/// spread of the modes' means counted.
+State mixture(const std::array<State, 2>& modes, const std::array<double, 2>& weight) {
+  State s;
+  s.t = modes[0].t;
+  for (int i = 0; i < 2; ++i) s.x += weight[i] * modes[i].x;
+  for (int i = 0; i < 2; ++i) {
+    const Vector4 d = modes[i].x - s.x;
+    s.P += weight[i] * (modes[i].P + d * d.transpose());
+  }
+  return s;
+}
+
 /// The IMM's interaction step brought to time t: each mode's filter started from the mixture
 /// the mode-switch chain gives over t - b.t() and predicted to t, with the modes' probabilities
 /// as the chain predicts them before any measurement at t (ibid. sec. 11.6.6, steps 1-2).
@@ -152,37 +165,16 @@ Belief mixAndPredict(const Belief& b, double t, const TrackerParams& p) {
   for (int j = 0; j < 2; ++j) {
     const double c = pi[0][j] * b.mu[0] + pi[1][j] * b.mu[1];
     out.mu[j] = c;
-    State mixed;
-    mixed.t = b.t();
-    mixed.x = Vector4::Zero();
-    mixed.P = Matrix4::Zero();
-    if (c <= 0.0) {  // unreachable with both probabilities in (0, 1); the mode is kept as it was
-      mixed = b.mode[j];
-    } else {
-      for (int i = 0; i < 2; ++i) mixed.x += (pi[i][j] * b.mu[i] / c) * b.mode[i].x;
-      for (int i = 0; i < 2; ++i) {
-        const Vector4 d = b.mode[i].x - mixed.x;
-        mixed.P += (pi[i][j] * b.mu[i] / c) * (b.mode[i].P + d * d.transpose());
-      }
-    }
+    // c <= 0 is unreachable with both probabilities in (0, 1); the mode is then kept as it was.
+    const State mixed =
+        c <= 0.0 ? b.mode[j] : mixture(b.mode, {pi[0][j] * b.mu[0] / c, pi[1][j] * b.mu[1] / c});
     out.mode[j] = predictState(mixed, t, modeAccelPsd(p, b, j));
   }
   return out;
 }
 
 /// The modes combined into one estimate: the mixture's mean and covariance (its spread counted).
-State combined(const Belief& b) {
-  if (b.modes == 1) return b.mode[0];
-  State s;
-  s.t = b.t();
-  s.x = b.mu[0] * b.mode[0].x + b.mu[1] * b.mode[1].x;
-  s.P = Matrix4::Zero();
-  for (int j = 0; j < 2; ++j) {
-    const Vector4 d = b.mode[j].x - s.x;
-    s.P += b.mu[j] * (b.mode[j].P + d * d.transpose());
-  }
-  return s;
-}
+State combined(const Belief& b) { return b.modes == 1 ? b.mode[0] : mixture(b.mode, b.mu); }
 
 /// A track's first belief: the report itself, velocity unknown (zero, wide) for radar; with
 /// the IMM, both modes start there, equally likely (the chain's stationary split).

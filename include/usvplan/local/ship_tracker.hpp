@@ -1,8 +1,9 @@
 #pragma once
 // What the own ship keeps of the traffic when it senses as at sea (docs/simulation.md,
 // "Sensing"): one track per ship, a constant-velocity Kalman filter (state x, y, v_x, v_y), or
-// a two-mode IMM of them (steady and manoeuvring; tracker_params.def), updated with each AIS report (position and velocity) or radar detection (position only) at
-// the report's time of validity, and predicted to the present for the local planner. Reports
+// a two-mode IMM of them (steady and manoeuvring; tracker_params.def), updated with each AIS
+// report (position and velocity) or radar detection (position only) at the report's time of
+// validity, and predicted to the present for the local planner. Reports
 // may arrive late and out of order (AIS is delayed, radar is not): a late report is put in its
 // place among the track's recent reports and those after it are filtered again, so the track
 // is what filtering in time order would have given. A track silent for track_drop_time is
