@@ -212,5 +212,23 @@ TEST(ColregsFixes, NoTurnBackToTheRouteMakesANewRisk) {
   EXPECT_EQ(without.collisions, 1);
 }
 
+// Turning back to the route after another duty, the vessel swept its velocity through courses
+// that were a risk of collision with a ship not yet latched, though the curved path itself
+// passed clear; the judge latched the encounter mid-turn and the 3-DOF hull's yaw ran 8-23 deg
+// past the latched heading (random encounters 24 and 72 of seed 1, realistic sensing).
+// colregs_new_risk_sweep keeps any sample from passing through such a course: the ship never
+// becomes a risk. Off (the default), they fail so.
+TEST(ColregsFixes, NoTurnSweepsThroughARiskOfCollision) {
+  for (const auto& [i, ship] : {std::pair<std::uint64_t, const char*>{24, "TS2"}, {72, "TS3"}}) {
+    SCOPED_TRACE(i);
+    const SimResult with =
+        simulate(realisticRandomEncounter(i, "planner: {colregs_new_risk_sweep: 250}\n", true), "astar", "proposed");
+    EXPECT_EQ(with.collisions, 0);
+    EXPECT_TRUE(with.reached_goal) << with.message;
+    EXPECT_TRUE(compliantWith(with, ship));
+    EXPECT_FALSE(compliantWith(simulate(realisticRandomEncounter(i, "", true), "astar", "proposed"), ship));
+  }
+}
+
 }  // namespace
 }  // namespace usvplan

@@ -167,12 +167,36 @@ struct Pass {
 
 /// A ship (one with no duty, for the no-new-risk rule) under way, within `range` and clear on
 /// the present course by a margin, so that a course a hair off the present one is not taken for
-/// a new risk. `g`: the geometry the latch has just measured for it.
+/// a new risk. `g`: the geometry the latch has just measured for it. The rule as it stands with
+/// colregs_new_risk_sweep off.
 bool clearOnThePresentCourse(const EncounterGeometry& g, const ObservedShip& ship, const ColregsThresholds& th,
                              double range) {
   constexpr double kClearMargin = 1.25;  // the present CPA clears dcpa_safe by a quarter
   if (range <= 0.0 || g.range > range || ship.velocity.norm() < th.min_ship_speed) return false;
   return g.cpa.tcpa <= 0.0 || g.cpa.tcpa >= th.tcpa_max || g.cpa.dcpa >= kClearMargin * th.dcpa_safe;
+}
+
+/// With colregs_new_risk_sweep on: a ship (one with no duty) under way, within `range`, that is no
+/// risk of collision on the present course: its CPA is past, or at least dcpa_safe. Not a ship
+/// whose CPA is close but beyond tcpa_max: holding on makes that risk, time does, not a turn
+/// (Imazu 19: its stand-on ship, 15 m at 61 s, drove the vessel off its course). `g`: the
+/// geometry the latch has just measured for it.
+bool noRiskOnThePresentCourse(const EncounterGeometry& g, const ObservedShip& ship, const ColregsThresholds& th,
+                              double range) {
+  if (range <= 0.0 || g.range > range || ship.velocity.norm() < th.min_ship_speed) return false;
+  return g.cpa.tcpa <= 0.0 || g.cpa.dcpa >= th.dcpa_safe;
+}
+
+/// The DCPA below which a sample makes a new risk of a latent ship: dcpa_safe plus `doubt` (the
+/// track's sigma_DCPA for the sweep test, 0 on the truth: random encounter 180 of seed 1 passed a
+/// latent ship at 39.8 m by its track and was latched 0.7 s before the CPA), but never above the
+/// present course's DCPA less a tolerance, so that holding on, and any course at least as clear,
+/// is always allowed however near the present course passes: a ship passed at 42 m is guarded
+/// against a turn toward it (Imazu 11), and no ship the vessel already clears pushes it round.
+double newRiskDcpa(const EncounterGeometry& g, double doubt, const ColregsThresholds& th) {
+  constexpr double kPresentTolerance = 0.1;  // x dcpa_safe: the track's wobble on the present course
+  const double present = g.cpa.tcpa > 0.0 ? g.cpa.dcpa : kInf;
+  return std::min(th.dcpa_safe + doubt, present - kPresentTolerance * th.dcpa_safe);
 }
 
 Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_min, double tcpa_max) {
@@ -191,6 +215,29 @@ Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_mi
   if (cpa.tcpa > 0.0 && cpa.tcpa < tcpa_max && cpa.dcpa < p.distance)
     p = {cpa.dcpa, angleDiff((rel + w * cpa.tcpa).angle(), c.end().heading)};
   return p;
+}
+
+/// Somewhere on the rollout the course the vessel has at that state is a risk of collision with
+/// the ship by Rule 7 (DCPA < dcpa_risk, 0 < TCPA < tcpa_max), on the instantaneous velocity as
+/// the judge measures it. A turn back to the route sweeps the velocity through headings that
+/// point at a crossing ship even when the curved path itself passes clear; the judge latches the
+/// encounter there, mid-turn, and the 3-DOF hull cannot stop its yaw within the 5 deg course
+/// tolerance (54 of the 103 course-keeping failures of the 1000 random encounters). Out to
+/// `range` (colregs_new_risk_sweep), a little beyond colregs_range: a ship just beyond it when
+/// the turn begins is inside it when the judge looks (Imazu 12, 3-DOF: the crossing latched at
+/// 199.9 m, 36 deg into a turn begun at 220 m). Not much farther: out to 300 m or more it held
+/// the fleet of scene 3 off its routes (makespan 151 -> 212-368 s over seeds 1-3).
+bool sweepsThroughRisk(const Candidate& c, const ObservedShip& ship, const ColregsThresholds& th, double dcpa_risk,
+                       double range) {
+  for (std::size_t k = 1; k < c.states.size(); ++k) {
+    const double tau = c.rollout_dt * static_cast<double>(k);
+    const Vec2 rel = ship.position + ship.velocity * tau - c.states[k].position;
+    if (rel.norm() > range) continue;
+    const Vec2 own_v = (c.states[k].position - c.states[k - 1].position) / c.rollout_dt;
+    const ClosestApproach cpa = closestApproach(rel, ship.velocity - own_v);
+    if (cpa.tcpa > 0.0 && cpa.tcpa < th.tcpa_max && cpa.dcpa < dcpa_risk) return true;
+  }
+  return false;
 }
 
 /// Own straight line (from `own` at ground velocity v) crosses the ship's track ahead of its
@@ -316,6 +363,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     resume_v = Vec2::polar(u, crabHeading(current, los.normalized(), u)) + current;
   }
   std::vector<std::size_t> latent;  // ships with no duty that a turn could make a risk of
+  const bool sweep_on = params_.colregs_new_risk_sweep > 0.0;
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
     // A track's TCPA is uncertain by tcpaSigma (its position and, more, its velocity error):
@@ -348,7 +396,9 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     }
     switch (e.type) {
       case EncounterType::None:
-        if (clearOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range)) latent.push_back(i);
+        if (sweep_on ? noRiskOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range)
+                     : clearOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range))
+          latent.push_back(i);
         continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;
@@ -430,13 +480,20 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   // is clear, must not be made an encounter by our own turn: turning back to the route after
   // another duty did so (random encounter 180 of seed 1, 3-DOF: a 45 deg port turn toward a
   // ship 270 m off, just beyond colregs_range, latched it at 13 s from the CPA; they collided).
+  // A turn that sweeps the velocity through a collision course makes one too (sweepsThroughRisk).
   // Not while a stand-on ship is latched: keeping its course and speed (Rule 17(a)) comes first,
   // and filtering its course-keeping samples broke it by a few degrees (Imazu 19 and 21).
   if (standing.empty()) {
     for (const std::size_t i : latent) {
       const ObservedShip& ship = ctx.ships[i];
+      const EncounterGeometry& g = latch_.find(ship.name)->last;
+      const double doubt =
+          dcpaSigma(ship.position - ctx.own.position, ship.velocity - own_v, ship.position_sigma, ship.velocity_sigma);
+      const double pass = sweep_on ? newRiskDcpa(g, 0.0, th) : th.dcpa_safe;
+      const double sweep = newRiskDcpa(g, doubt, th);
       apply("no new risk", ship.name, [&](const Candidate& c) {
-        return predictedPass(c, ship, kInf, th.tcpa_max).distance >= th.dcpa_safe;
+        return predictedPass(c, ship, kInf, th.tcpa_max).distance >= pass &&
+               !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep));
       });
     }
   }
