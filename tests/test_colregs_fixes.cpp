@@ -192,9 +192,12 @@ TEST(ColregsFixes, AStandOnDutyBesideASlowlyClosingTrackEnds) {
   const SimResult capped = simulate(realisticRandomEncounter(969, "", true), "astar", "proposed");
   EXPECT_TRUE(capped.reached_goal) << capped.message;
   EXPECT_LT(capped.sailing_time, 300.0);
-  const SimResult uncapped =
-      simulate(realisticRandomEncounter(969, "planner: {colregs_release_max: 10000, track_steady_accel_psd: 0.05}\n", true),
-               "astar", "proposed");
+  // Without the sweep test (colregs_new_risk_sweep), which steers this run clear of the slow ship
+  // before the duty is latched, as the run was when the cap came in.
+  const SimResult uncapped = simulate(
+      realisticRandomEncounter(
+          969, "planner: {colregs_release_max: 10000, track_steady_accel_psd: 0.05, colregs_new_risk_sweep: 0}\n", true),
+      "astar", "proposed");
   EXPECT_FALSE(uncapped.reached_goal);
 }
 
@@ -216,17 +219,18 @@ TEST(ColregsFixes, NoTurnBackToTheRouteMakesANewRisk) {
 // that were a risk of collision with a ship not yet latched, though the curved path itself
 // passed clear; the judge latched the encounter mid-turn and the 3-DOF hull's yaw ran 8-23 deg
 // past the latched heading (random encounters 24 and 72 of seed 1, realistic sensing).
-// colregs_new_risk_sweep keeps any sample from passing through such a course: the ship never
-// becomes a risk. Off (the default), they fail so.
+// colregs_new_risk_sweep (250 m by default) keeps any sample from passing through such a course:
+// the ship never becomes a risk. Off, they fail so.
 TEST(ColregsFixes, NoTurnSweepsThroughARiskOfCollision) {
   for (const auto& [i, ship] : {std::pair<std::uint64_t, const char*>{24, "TS2"}, {72, "TS3"}}) {
     SCOPED_TRACE(i);
-    const SimResult with =
-        simulate(realisticRandomEncounter(i, "planner: {colregs_new_risk_sweep: 250}\n", true), "astar", "proposed");
+    const SimResult with = simulate(realisticRandomEncounter(i, "", true), "astar", "proposed");
     EXPECT_EQ(with.collisions, 0);
     EXPECT_TRUE(with.reached_goal) << with.message;
     EXPECT_TRUE(compliantWith(with, ship));
-    EXPECT_FALSE(compliantWith(simulate(realisticRandomEncounter(i, "", true), "astar", "proposed"), ship));
+    const SimResult off =
+        simulate(realisticRandomEncounter(i, "planner: {colregs_new_risk_sweep: 0}\n", true), "astar", "proposed");
+    EXPECT_FALSE(compliantWith(off, ship));
   }
 }
 

@@ -227,15 +227,29 @@ Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_mi
 /// the turn begins is inside it when the judge looks (Imazu 12, 3-DOF: the crossing latched at
 /// 199.9 m, 36 deg into a turn begun at 220 m). Not much farther: out to 300 m or more it held
 /// the fleet of scene 3 off its routes (makespan 151 -> 212-368 s over seeds 1-3).
+/// Rules 14 and 15 exempt one sweep: a turn to starboard (yaw rate below -`starboard_tol`) whose
+/// first risky state, where the judge would latch the encounter and keep its type, is head-on or
+/// a crossing we give way in. Latched there, the duty is the starboard alteration the vessel is
+/// already making, so the hull's swing breaks nothing, and the pass test still asks for a clear
+/// pass. Forbidding it turned the paper's scene-2 head-on with TS2 (Fig. 13(d): "the correct
+/// obstacle avoidance action") into a starboard-to-starboard pass ahead of its bow.
 bool sweepsThroughRisk(const Candidate& c, const ObservedShip& ship, const ColregsThresholds& th, double dcpa_risk,
-                       double range) {
+                       double range, double starboard_tol) {
+  const bool starboard_turn = c.cmd.r < -starboard_tol;
   for (std::size_t k = 1; k < c.states.size(); ++k) {
     const double tau = c.rollout_dt * static_cast<double>(k);
-    const Vec2 rel = ship.position + ship.velocity * tau - c.states[k].position;
+    const Vec2 ship_position = ship.position + ship.velocity * tau;
+    const Vec2 rel = ship_position - c.states[k].position;
     if (rel.norm() > range) continue;
     const Vec2 own_v = (c.states[k].position - c.states[k - 1].position) / c.rollout_dt;
     const ClosestApproach cpa = closestApproach(rel, ship.velocity - own_v);
-    if (cpa.tcpa > 0.0 && cpa.tcpa < th.tcpa_max && cpa.dcpa < dcpa_risk) return true;
+    if (!(cpa.tcpa > 0.0 && cpa.tcpa < th.tcpa_max && cpa.dcpa < dcpa_risk)) continue;
+    if (!starboard_turn) return true;
+    // The judge latches the encounter once, at this first risky state, and keeps its type.
+    const EncounterType latched =
+        classifyEncounter(c.states[k].position, c.states[k].heading, own_v, ship_position, ship.velocity, th)
+            .sector_type;
+    return latched != EncounterType::HeadOn && latched != EncounterType::CrossingGiveWay;
   }
   return false;
 }
@@ -493,7 +507,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       const double sweep = newRiskDcpa(g, doubt, th);
       apply("no new risk", ship.name, [&](const Candidate& c) {
         return predictedPass(c, ship, kInf, th.tcpa_max).distance >= pass &&
-               !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep));
+               !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep, tol));
       });
     }
   }
