@@ -234,5 +234,20 @@ TEST(ColregsFixes, NoTurnSweepsThroughARiskOfCollision) {
   }
 }
 
+// The sweep test lets a starboard turn make a head-on or give-way risk (scene 2's TS2: the turn
+// is the duty), but only one that turns on 15 deg past the state where it makes it: the judge
+// measures the alteration from the latched heading, and turns that ended there were judged "no
+// apparent starboard turn" (random encounter 436 of seed 1, 3-DOF: 6.2 deg from TS1's latched
+// heading; 966: 4.5 deg from TS2's). Both pass every ship lawfully.
+TEST(ColregsFixes, AStarboardTurnIntoAMeetingTurnsOnPastIt) {
+  for (const std::uint64_t i : {436u, 966u}) {
+    SCOPED_TRACE(i);
+    const SimResult r = simulate(realisticRandomEncounter(i, "", true), "astar", "proposed");
+    EXPECT_EQ(r.collisions, 0);
+    EXPECT_TRUE(r.reached_goal) << r.message;
+    for (const EncounterRecord& e : r.encounters) EXPECT_TRUE(e.compliant) << e.ship << " " << e.type << ": " << e.reason;
+  }
+}
+
 }  // namespace
 }  // namespace usvplan

@@ -229,12 +229,13 @@ Pass predictedPass(const Candidate& c, const ObservedShip& ship, double exact_mi
 /// the fleet of scene 3 off its routes (makespan 151 -> 212-368 s over seeds 1-3).
 /// Rules 14 and 15 exempt one sweep: a turn to starboard (yaw rate below -`starboard_tol`) whose
 /// first risky state, where the judge would latch the encounter and keep its type, is head-on or
-/// a crossing we give way in. Latched there, the duty is the starboard alteration the vessel is
-/// already making, so the hull's swing breaks nothing, and the pass test still asks for a clear
-/// pass. Forbidding it turned the paper's scene-2 head-on with TS2 (Fig. 13(d): "the correct
-/// obstacle avoidance action") into a starboard-to-starboard pass ahead of its bow.
+/// a crossing we give way in, and that turns on by `min_alteration` past it. Latched there, the
+/// duty is the starboard alteration the vessel is already making, so the hull's swing breaks
+/// nothing, and the pass test still asks for a clear pass. Forbidding it turned the paper's
+/// scene-2 head-on with TS2 (Fig. 13(d): "the correct obstacle avoidance action") into a
+/// starboard-to-starboard pass ahead of its bow.
 bool sweepsThroughRisk(const Candidate& c, const ObservedShip& ship, const ColregsThresholds& th, double dcpa_risk,
-                       double range, double starboard_tol) {
+                       double range, double starboard_tol, double min_alteration) {
   const bool starboard_turn = c.cmd.r < -starboard_tol;
   for (std::size_t k = 1; k < c.states.size(); ++k) {
     const double tau = c.rollout_dt * static_cast<double>(k);
@@ -249,7 +250,10 @@ bool sweepsThroughRisk(const Candidate& c, const ObservedShip& ship, const Colre
     const EncounterType latched =
         classifyEncounter(c.states[k].position, c.states[k].heading, own_v, ship_position, ship.velocity, th)
             .sector_type;
-    return latched != EncounterType::HeadOn && latched != EncounterType::CrossingGiveWay;
+    if (latched != EncounterType::HeadOn && latched != EncounterType::CrossingGiveWay) return true;
+    // ... and the turn goes on past it by a readily apparent alteration (Rule 8(b)), which the
+    // judge measures from the latched heading: a turn that ends where it makes the risk is no action.
+    return angleDiff(c.states[k].heading, c.end().heading) < min_alteration;
   }
   return false;
 }
@@ -507,7 +511,8 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       const double sweep = newRiskDcpa(g, doubt, th);
       apply("no new risk", ship.name, [&](const Candidate& c) {
         return predictedPass(c, ship, kInf, th.tcpa_max).distance >= pass &&
-               !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep, tol));
+               !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep, tol,
+                                               params_.colregs_min_alteration));
       });
     }
   }
