@@ -192,8 +192,8 @@ TEST(ColregsFixes, AStandOnDutyBesideASlowlyClosingTrackEnds) {
   const SimResult capped = simulate(realisticRandomEncounter(969, "", true), "astar", "proposed");
   EXPECT_TRUE(capped.reached_goal) << capped.message;
   EXPECT_LT(capped.sailing_time, 300.0);
-  // Without the sweep test (colregs_new_risk_sweep), which steers this run clear of the slow ship
-  // before the duty is latched, as the run was when the cap came in.
+  // With the sweep test on (colregs_new_risk_sweep, the default) the uncapped run reaches the goal
+  // too, so the cap is pinned with it off, as the run was when the cap came in.
   const SimResult uncapped = simulate(
       realisticRandomEncounter(
           969, "planner: {colregs_release_max: 10000, track_steady_accel_psd: 0.05, colregs_new_risk_sweep: 0}\n", true),
