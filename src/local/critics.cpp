@@ -165,26 +165,21 @@ struct Pass {
   double bearing{0};  ///< rad, the ship from our bow at the pass (> 0: on our port side)
 };
 
-/// A ship (one with no duty, for the no-new-risk rule) under way, within `range` and clear on
-/// the present course by a margin, so that a course a hair off the present one is not taken for
-/// a new risk. `g`: the geometry the latch has just measured for it. The rule as it stands with
-/// colregs_new_risk_sweep off.
-bool clearOnThePresentCourse(const EncounterGeometry& g, const ObservedShip& ship, const ColregsThresholds& th,
-                             double range) {
+/// A ship (one with no duty, for the no-new-risk rule) under way, within `range`, that a turn
+/// could make a new risk of. `g`: the geometry the latch has just measured for it.
+/// With colregs_new_risk_sweep off: one clear on the present course by a margin, so that a course
+/// a hair off the present one is not taken for a new risk.
+/// With it on (`strict`): one that is no risk of collision on the present course: its CPA is
+/// past, or at least dcpa_safe. Not a ship whose CPA is close but beyond tcpa_max: holding on makes
+/// that risk, time does, not a turn (Imazu 19: its stand-on ship, 15 m at 61 s, drove the vessel
+/// off its course).
+bool latentOnThePresentCourse(const EncounterGeometry& g, const ObservedShip& ship, const ColregsThresholds& th,
+                              double range, bool strict) {
+  if (range <= 0.0 || g.range > range || ship.velocity.norm() < th.min_ship_speed) return false;
+  if (g.cpa.tcpa <= 0.0) return true;
+  if (strict) return g.cpa.dcpa >= th.dcpa_safe;
   constexpr double kClearMargin = 1.25;  // the present CPA clears dcpa_safe by a quarter
-  if (range <= 0.0 || g.range > range || ship.velocity.norm() < th.min_ship_speed) return false;
-  return g.cpa.tcpa <= 0.0 || g.cpa.tcpa >= th.tcpa_max || g.cpa.dcpa >= kClearMargin * th.dcpa_safe;
-}
-
-/// With colregs_new_risk_sweep on: a ship (one with no duty) under way, within `range`, that is no
-/// risk of collision on the present course: its CPA is past, or at least dcpa_safe. Not a ship
-/// whose CPA is close but beyond tcpa_max: holding on makes that risk, time does, not a turn
-/// (Imazu 19: its stand-on ship, 15 m at 61 s, drove the vessel off its course). `g`: the
-/// geometry the latch has just measured for it.
-bool noRiskOnThePresentCourse(const EncounterGeometry& g, const ObservedShip& ship, const ColregsThresholds& th,
-                              double range) {
-  if (range <= 0.0 || g.range > range || ship.velocity.norm() < th.min_ship_speed) return false;
-  return g.cpa.tcpa <= 0.0 || g.cpa.dcpa >= th.dcpa_safe;
+  return g.cpa.tcpa >= th.tcpa_max || g.cpa.dcpa >= kClearMargin * th.dcpa_safe;
 }
 
 /// The DCPA below which a sample makes a new risk of a latent ship: dcpa_safe plus `doubt` (the
@@ -380,7 +375,11 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const double u = std::max(ctx.own.u, 1e-3);
     resume_v = Vec2::polar(u, crabHeading(current, los.normalized(), u)) + current;
   }
-  std::vector<std::size_t> latent;  // ships with no duty that a turn could make a risk of
+  struct Latent {
+    std::size_t ship;
+    const EncounterGeometry* g;  // as the latch has just measured it
+  };
+  std::vector<Latent> latent;  // ships with no duty that a turn could make a risk of
   const bool sweep_on = params_.colregs_new_risk_sweep > 0.0;
   for (std::size_t i = 0; i < ctx.ships.size(); ++i) {
     const ObservedShip& s = ctx.ships[i];
@@ -414,9 +413,8 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     }
     switch (e.type) {
       case EncounterType::None:
-        if (sweep_on ? noRiskOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range)
-                     : clearOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range))
-          latent.push_back(i);
+        if (latentOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range, sweep_on))
+          latent.push_back({i, &e.last});
         continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;
@@ -502,13 +500,14 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   // Not while a stand-on ship is latched: keeping its course and speed (Rule 17(a)) comes first,
   // and filtering its course-keeping samples broke it by a few degrees (Imazu 19 and 21).
   if (standing.empty()) {
-    for (const std::size_t i : latent) {
-      const ObservedShip& ship = ctx.ships[i];
-      const EncounterGeometry& g = latch_.find(ship.name)->last;
-      const double doubt =
-          dcpaSigma(ship.position - ctx.own.position, ship.velocity - own_v, ship.position_sigma, ship.velocity_sigma);
+    for (const Latent& l : latent) {
+      const ObservedShip& ship = ctx.ships[l.ship];
+      const EncounterGeometry& g = *l.g;
       const double pass = sweep_on ? newRiskDcpa(g, 0.0, th) : th.dcpa_safe;
-      const double sweep = newRiskDcpa(g, doubt, th);
+      const double sweep =
+          sweep_on ? newRiskDcpa(g, dcpaSigma(ship.position - ctx.own.position, ship.velocity - own_v,
+                                              ship.position_sigma, ship.velocity_sigma), th)
+                   : 0.0;
       apply("no new risk", ship.name, [&](const Candidate& c) {
         return predictedPass(c, ship, kInf, th.tcpa_max).distance >= pass &&
                !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep, tol,
