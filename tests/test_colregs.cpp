@@ -230,6 +230,22 @@ TEST(ColregsJudge, StandOnMustKeepCourseAndSpeedUntilRule17b) {
   EXPECT_NE(slowed.reason.find("keep speed"), std::string::npos) << slowed.reason;
 }
 
+TEST(ColregsJudge, ARoundTurnToStarboardIsNoPortTurn) {
+  const JudgeParams th;
+  // A fast ship from port on a collision course (15 m/s, meeting at the origin at t = 20 s):
+  // stand-on, Rule 17(b) from TCPA 12 s. At t = 9 s a round turn to starboard of 275 deg, still
+  // closing on the ship as its heading passes 180 deg off the latched one, where a wrapped
+  // reading called it "turned to port by 179.5 deg" (as random encounter 305 of seed 1 was).
+  const Vec2 other0{0, 300}, other_v{0, -15};
+  const ComplianceVerdict round = judgeEncounter(encounter(-0.3, 9.0, 25.0, other0, other_v), 3, 5, th);
+  EXPECT_EQ(round.type, "crossing-stand-on");
+  EXPECT_LE(round.t_rule17b, 9.0);  // (NaN when Rule 17(b) never applied: fails too)
+  EXPECT_EQ(round.reason.find("port"), std::string::npos) << round.reason;
+  // The same ship, and a 90 deg turn to port under Rule 17(b): Rule 17(c) is broken.
+  const ComplianceVerdict port = judgeEncounter(encounter(0.3, 9.0, 14.2, other0, other_v), 3, 5, th);
+  EXPECT_NE(port.reason.find("turned to port"), std::string::npos) << port.reason;
+}
+
 TEST(ColregsJudge, NoRiskIsNoEncounter) {
   const ComplianceVerdict v =
       judgeEncounter(encounter(0.0, 0, 0, {0, 150}, {5, 0}), 3, 5, JudgeParams{});

@@ -34,6 +34,15 @@ Vec2 ownVelocityInto(const std::vector<EncounterSample>& s, std::size_t i) {
   return dt > 0.0 ? (s[b].own_position - s[a].own_position) / dt : Vec2{};
 }
 
+/// The heading change into sample i from the one before (> 0: to port), 0 at `from`, where a sum
+/// begins. Turns are summed step by step, not wrapped: a round turn to starboard past 180 deg is a
+/// starboard alteration of more than 180 deg, not a port turn. Wrapped, random encounter 305 of
+/// seed 1 (3-DOF), a 262 deg starboard round turn under Rule 17(b), was judged "turned to port
+/// by 179.4 deg". (The samples are one control cycle apart, far below half a turn.)
+double turnedStep(const std::vector<EncounterSample>& s, std::size_t from, std::size_t i) {
+  return i > from ? angleDiff(s[i].own_heading, s[i - 1].own_heading) : 0.0;
+}
+
 void addReason(ComplianceVerdict& v, const std::string& why) {
   v.compliant = false;
   v.reason += (v.reason.empty() ? "" : "; ") + why;
@@ -121,8 +130,9 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
   const double held_heading = s[i_latch].own_heading, held_u = s[i_latch].own_u;
   const std::size_t i_last = std::max(i_latch, std::min(i_end, std::max(i_cpa, i_latch)));
   double max_port = 0.0, max_starboard = 0.0;  // heading deviations from the latched heading
+  double dev = 0.0;  // unwrapped (turnedStep)
   for (std::size_t i = i_latch; i <= i_last; ++i) {
-    const double dev = angleDiff(s[i].own_heading, held_heading);
+    dev += turnedStep(s, i_latch, i);
     max_port = std::max(max_port, dev);
     max_starboard = std::max(max_starboard, -dev);
   }
@@ -164,15 +174,17 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
         const std::size_t i_act = rule17bOnset(s, i_latch, i_last, radii, th);
         if (i_act <= i_last) r.t_rule17b = s[i_act].t;
         // Course and speed to keep: as latched, and afresh after each excused interval.
-        double worst_course = 0.0, worst_speed = 0.0, ref_heading = held_heading, ref_u = held_u;
+        double worst_course = 0.0, worst_speed = 0.0, ref_u = held_u;
+        double turned = 0.0;  // since the reference, unwrapped (turnedStep)
         bool was_excused = false;
         for (std::size_t i = i_latch; i < i_act && i <= i_last; ++i) {
           if (inAny(excused, s[i].t)) {
             was_excused = true;
             continue;
           }
-          if (was_excused) ref_heading = s[i].own_heading, ref_u = s[i].own_u, was_excused = false;
-          worst_course = std::max(worst_course, std::abs(angleDiff(s[i].own_heading, ref_heading)));
+          turned += turnedStep(s, i_latch, i);
+          if (was_excused) turned = 0.0, ref_u = s[i].own_u, was_excused = false;
+          worst_course = std::max(worst_course, std::abs(turned));
           worst_speed = std::max(worst_speed, std::abs(s[i].own_u - ref_u));
         }
         if (worst_course > params.judge_course_tolerance)
@@ -180,9 +192,9 @@ ComplianceVerdict judgeEncounter(const std::vector<EncounterSample>& s, double o
         if (worst_speed > params.judge_speed_tolerance)
           addReason(r, fmt::format("did not keep speed before Rule 17(b) (off by {:.2f} m/s)", worst_speed));
         if (t == EncounterType::CrossingStandOn && i_act <= i_last) {
-          double port_after = 0.0;  // Rule 17(c): no turn to port for a ship on the port side
+          double port_after = 0.0, turned_after = 0.0;  // Rule 17(c): no turn to port for a ship on the port side
           for (std::size_t i = i_act; i <= i_last; ++i)
-            port_after = std::max(port_after, angleDiff(s[i].own_heading, s[i_act].own_heading));
+            port_after = std::max(port_after, turned_after += turnedStep(s, i_act, i));
           if (port_after > params.judge_min_apparent_turn)
             addReason(r, fmt::format("turned to port by {:.1f} deg under Rule 17(b)", port_after * kRad2Deg));
         }
