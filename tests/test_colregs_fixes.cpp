@@ -127,6 +127,33 @@ TEST(ColregsFixes, AStandOnVesselDoesNotActOnADcpaInDoubtUntilSoClose) {
   EXPECT_TRUE(acting(8.0, 1.5));    // 26 m off, 18 m hull to hull: so close, act
 }
 
+// The two latches in doubt, on the latch itself: a ship from port whose CPA is 45 m off (beyond
+// dcpa_safe, 40 m) is no encounter; within a DCPA doubt of 10 m it is one, a stand-on ship. And a
+// ship that the present course passes clear but the course the yaw stops at does not is latched
+// as that course makes it, with that course to hold.
+TEST(ColregsFixes, TheLatchDeemsARiskInDoubtToExist) {
+  const Vec2 w{10, -10};  // own ship north at 10 m/s, the ship steering east at 10 m/s
+  const Vec2 ship = Vec2{1, 1}.normalized() * 45.0 - w * 10.0;  // CPA 45 m off in 10 s, 148 m away
+  auto latched = [&](LatchMargins margins) {
+    EncounterLatch latch(defaults());
+    return latch.update("TS1", 0.0, {0, 0}, 1.5707963267948966, 10.0, {0, 10}, ship, {10, 0}, 8.0, margins);
+  };
+  EXPECT_EQ(latched({}).type, EncounterType::None);
+  LatchMargins doubt;
+  doubt.latch_dcpa = 10.0;
+  const LatchedEncounter e = latched(doubt);
+  EXPECT_EQ(e.type, EncounterType::CrossingStandOn);
+  EXPECT_NEAR(e.held_heading, 1.5707963267948966, 1e-12);
+  // Turning to starboard, toward the ship's track: stopped 10 deg further on, the course passes
+  // 32.5 m off.
+  LatchMargins swing;
+  const double stop = 1.5707963267948966 - 10.0 * kPi / 180.0;
+  swing.stopping_course = std::pair{stop, Vec2::polar(10.0, stop)};
+  const LatchedEncounter s = latched(swing);
+  EXPECT_EQ(s.type, EncounterType::CrossingStandOn);
+  EXPECT_NEAR(s.held_heading, stop, 1e-12);
+}
+
 /// The benchmark's own text of random encounter i of seed 1 with realistic sensing.
 Scenario realisticRandomEncounter(std::uint64_t i, const std::string& planner_block = "", bool three_dof = false) {
   bench::EncounterBenchOptions o;
@@ -136,6 +163,18 @@ Scenario realisticRandomEncounter(std::uint64_t i, const std::string& planner_bl
   std::string text = bench::encounterScenarioText(job, o) + planner_block;
   if (three_dof) text.replace(text.find("vessel: {"), 9, "vessel: {model: 3dof, ");
   return loadScenarioFromString(text, ".", "random");
+}
+
+/// The benchmark's own text of Imazu problem n with realistic sensing.
+Scenario realisticImazu(std::uint64_t n, const std::string& planner_block = "", bool three_dof = false) {
+  bench::EncounterBenchOptions o;
+  o.set = "imazu";
+  o.imazu_dir = scenes() / "imazu";
+  o.sensing = {"realistic"};
+  const bench::EncounterJob job{0, "imazu", n, "proposed", "realistic", "kinematic"};
+  std::string text = bench::encounterScenarioText(job, o) + planner_block;
+  if (three_dof) text.replace(text.find("vessel: {"), 9, "vessel: {model: 3dof, ");
+  return loadScenarioFromString(text, o.imazu_dir, "imazu");
 }
 
 bool compliantWith(const SimResult& r, const std::string& ship) {
@@ -192,11 +231,14 @@ TEST(ColregsFixes, AStandOnDutyBesideASlowlyClosingTrackEnds) {
   const SimResult capped = simulate(realisticRandomEncounter(969, "", true), "astar", "proposed");
   EXPECT_TRUE(capped.reached_goal) << capped.message;
   EXPECT_LT(capped.sailing_time, 300.0);
-  // With the sweep test on (colregs_new_risk_sweep, the default) the uncapped run reaches the goal
-  // too, so the cap is pinned with it off, as the run was when the cap came in.
+  // With the sweep test (colregs_new_risk_sweep) or either latch in doubt (colregs_latch_dcpa_sigmas,
+  // colregs_latch_stopping) on, as by default, the uncapped run reaches the goal too, so the cap is
+  // pinned with them off, as the run was when the cap came in.
   const SimResult uncapped = simulate(
-      realisticRandomEncounter(
-          969, "planner: {colregs_release_max: 10000, track_steady_accel_psd: 0.05, colregs_new_risk_sweep: 0}\n", true),
+      realisticRandomEncounter(969,
+                               "planner: {colregs_release_max: 10000, track_steady_accel_psd: 0.05, "
+                               "colregs_new_risk_sweep: 0, colregs_latch_dcpa_sigmas: 0, colregs_latch_stopping: 0}\n",
+                               true),
       "astar", "proposed");
   EXPECT_FALSE(uncapped.reached_goal);
 }
@@ -210,8 +252,15 @@ TEST(ColregsFixes, NoTurnBackToTheRouteMakesANewRisk) {
   EXPECT_EQ(with.collisions, 0);
   EXPECT_TRUE(with.reached_goal) << with.message;
   EXPECT_TRUE(compliantWith(with, "TS1"));
-  const SimResult without =
-      simulate(realisticRandomEncounter(180, "planner: {colregs_new_risk_range: 0}\n", true), "astar", "proposed");
+  // Pinned with the tracking and latching of the time (the IMM's mode sojourn 60 s and steady q
+  // 0.002, no latch in doubt): with today's defaults the vessel latches TS1 earlier, holds its
+  // course, and passes 49.7 m off even without the rule.
+  const SimResult without = simulate(
+      realisticRandomEncounter(180,
+                               "planner: {colregs_new_risk_range: 0, track_mode_sojourn: 60, track_steady_accel_psd: "
+                               "0.002, colregs_latch_dcpa_sigmas: 0, colregs_latch_stopping: 0}\n",
+                               true),
+      "astar", "proposed");
   EXPECT_EQ(without.collisions, 1);
 }
 
@@ -247,6 +296,40 @@ TEST(ColregsFixes, AStarboardTurnIntoAMeetingTurnsOnPastIt) {
     EXPECT_TRUE(r.reached_goal) << r.message;
     for (const EncounterRecord& e : r.encounters) EXPECT_TRUE(e.compliant) << e.ship << " " << e.type << ": " << e.reason;
   }
+}
+
+// Rule 7(a): "if there is any doubt such risk shall be deemed to exist". On a track the judge's
+// truth crosses dcpa_safe seconds before the track does, and what the vessel did in between
+// (turning back to the route, mostly) broke the duty the judge latched: random encounters 138 and
+// 500 of seed 1 (3-DOF) "did not keep course" by 5.7 and 7.2 deg for a stand-on ship latched
+// 0.2 and 1.7 s before the planner did; 22 turned 20.8 deg to port for a give-way ship latched
+// 4.6 s early. colregs_latch_dcpa_sigmas (1 by default) latches within one sigma_DCPA.
+TEST(ColregsFixes, AnEncounterInDoubtIsLatched) {
+  for (const auto& [i, ship] :
+       {std::pair<std::uint64_t, const char*>{138, "TS3"}, {500, "TS3"}, {22, "TS1"}}) {
+    SCOPED_TRACE(i);
+    const SimResult with = simulate(realisticRandomEncounter(i, "", true), "astar", "proposed");
+    EXPECT_EQ(with.collisions, 0);
+    EXPECT_TRUE(with.reached_goal) << with.message;
+    for (const EncounterRecord& e : with.encounters) EXPECT_TRUE(e.compliant) << e.ship << " " << e.type << ": " << e.reason;
+    const SimResult off =
+        simulate(realisticRandomEncounter(i, "planner: {colregs_latch_dcpa_sigmas: 0}\n", true), "astar", "proposed");
+    EXPECT_FALSE(compliantWith(off, ship));
+  }
+}
+
+// The 3-DOF hull swings on after the rudder is eased: turning back to the route at 13 deg/s,
+// the vessel made Imazu 19's TS1 a stand-on risk, and its heading ran 12.7 deg past the one the
+// judge latched. colregs_latch_stopping (on by default) latches the encounter once the heading
+// the present yaw would stop at makes the risk, and holds that heading: every ship complies.
+TEST(ColregsFixes, AnEncounterTheSwingWouldMakeIsLatchedBeforeIt) {
+  const SimResult with = simulate(realisticImazu(19, "", true), "astar", "proposed");
+  EXPECT_EQ(with.collisions, 0);
+  EXPECT_TRUE(with.reached_goal) << with.message;
+  for (const EncounterRecord& e : with.encounters) EXPECT_TRUE(e.compliant) << e.ship << " " << e.type << ": " << e.reason;
+  const SimResult off =
+      simulate(realisticImazu(19, "planner: {colregs_latch_stopping: 0}\n", true), "astar", "proposed");
+  EXPECT_FALSE(compliantWith(off, "TS1"));
 }
 
 }  // namespace

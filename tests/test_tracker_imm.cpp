@@ -26,9 +26,14 @@ TrackerParams singleFilter(double accel_psd) {
   return p;
 }
 
-TrackerParams imm() {
+/// The IMM as by default (steady q 0.001, mode sojourn 240 s).
+TrackerParams imm() { return TrackerParams{}; }
+
+/// The IMM as it came in: steady q 0.002, mode sojourn 60 s.
+TrackerParams firstImm() {
   TrackerParams p;
   p.track_steady_accel_psd = 0.002;
+  p.track_mode_sojourn = 60.0;
   return p;
 }
 
@@ -41,12 +46,14 @@ struct Errors {
 
 /// One ship sensed by the AIS (every `interval` s, no loss) or by radar alone (15 m every
 /// 2.5 s), tracked with `p`, predicted at every 0.1 s cycle and compared with the truth from t_from.
-Errors track(const Ship& ship, bool ais, double interval, const TrackerParams& p, double t_end, double t_from) {
+Errors track(const Ship& ship, bool ais, double interval, const TrackerParams& p, double t_end, double t_from,
+             std::uint64_t seed = 1) {
   ShipTraffic ships{ship};
   ships[0].ais = ais;
   SensingSpec spec;
   spec.ais.interval = interval;
   spec.ais.dropout = 0.0;
+  spec.seed = seed;
   if (!ais) spec.radar = RadarSensingSpec{};
   SensorModel sensors(spec, ships);
   ShipTracker tracker(p);
@@ -139,6 +146,25 @@ TEST(TrackerImm, FollowsARadarOnlyTurnAsTheManoeuvringFilterDoes) {
             << " m, IMM " << two.worst << " m\n";
   EXPECT_GT(steady_only.worst, 1.5 * manoeuvring.worst) << "the turn does not test the manoeuvring mode";
   EXPECT_LT(two.worst, 1.25 * manoeuvring.worst);
+}
+
+TEST(TrackerImm, ALongModeSojournAveragesASteadyShipBetterAndFollowsATurnAsWell) {
+  // The default mode sojourn (240 s) and steady q (0.001) against the IMM as it came in (60 s,
+  // 0.002), over 20 sensor seeds, radar only. A sojourn of 60 s kept the manoeuvring mode about
+  // a third likely for a ship that never turns, and its q in the mixture: the stated velocity
+  // sigma stayed near 0.57 m/s, and the tracks' doubt made the vessel act under Rule 17(b), or
+  // give way, where the truth said hold on. A ship at sea holds course for minutes.
+  double steady_now = 0, steady_then = 0, turn_now = 0, turn_then = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    steady_now += track(steadyShip(), false, 10.0, imm(), 400.0, 120.0, seed).late_velocity;
+    steady_then += track(steadyShip(), false, 10.0, firstImm(), 400.0, 120.0, seed).late_velocity;
+    turn_now += track(turningShip(), false, 10.0, imm(), 250.0, 90.0, seed).worst;
+    turn_then += track(turningShip(), false, 10.0, firstImm(), 250.0, 90.0, seed).worst;
+  }
+  std::cout << "radar only, 20 seeds: steady velocity rms " << steady_then / 20 << " -> " << steady_now / 20
+            << " m/s; turn, mean worst error " << turn_then / 20 << " -> " << turn_now / 20 << " m\n";
+  EXPECT_LT(steady_now, 0.75 * steady_then);
+  EXPECT_LT(turn_now, 1.05 * turn_then) << "the turn is followed worse";
 }
 
 TEST(TrackerImm, AFarOffReportNeitherUnderflowsNorSticks) {

@@ -100,8 +100,10 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
                                                  Vec2 other_position, Vec2 other_velocity, double radii_sum,
                                                  const LatchMargins& margins) {
   LatchedEncounter& e = latched_[ship];
-  const EncounterAssessment a =
-      classifyEncounter(own_position, own_heading, own_velocity, other_position, other_velocity, th_);
+  ColregsThresholds in_doubt = th_;  // Rule 7(a): a risk within the track's doubt is deemed to exist
+  in_doubt.dcpa_safe += std::max(0.0, margins.latch_dcpa);
+  const EncounterAssessment a = classifyEncounter(own_position, own_heading, own_velocity, other_position,
+                                                  other_velocity, e.type == EncounterType::None ? in_doubt : th_);
   const double release_after = margins.release_after;
   bool over = encounterOver(a.geometry, th_) &&
               (a.geometry.cpa.tcpa < -release_after || release_after <= 0.0 || a.geometry.range > th_.range);
@@ -118,6 +120,18 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
     e.held_heading = own_heading;
     e.held_speed = own_speed;
     e.acting = false;
+  }
+  if (e.type == EncounterType::None && margins.stopping_course) {
+    const auto& [heading, velocity] = *margins.stopping_course;
+    const EncounterAssessment at_stop =
+        classifyEncounter(own_position, heading, velocity, other_position, other_velocity, in_doubt);
+    if (at_stop.type != EncounterType::None) {
+      e.type = at_stop.type;
+      e.t_latched = t;
+      e.held_heading = heading;  // stop the swing there
+      e.held_speed = own_speed;
+      e.acting = false;
+    }
   }
   if (standOnType(e.type) && !e.acting) {
     ColregsThresholds sure = th_;  // Rule 17(b) crossed beyond the track's doubt

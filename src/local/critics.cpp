@@ -375,6 +375,12 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     const double u = std::max(ctx.own.u, 1e-3);
     resume_v = Vec2::polar(u, crabHeading(current, los.normalized(), u)) + current;
   }
+  // Where the present yaw would stop at the hull's yaw acceleration (the 3-DOF hull swings on).
+  std::optional<std::pair<double, Vec2>> stopping_course;
+  if (params_.colregs_latch_stopping != 0 && std::abs(ctx.own.r) > params_.colregs_turn_tolerance) {
+    const double heading = ctx.own.heading + ctx.own.r * std::abs(ctx.own.r) / (2.0 * std::max(spec.max_yaw_accel, 1e-9));
+    stopping_course = std::pair{heading, Vec2::polar(std::max(ctx.own.u, 0.0), heading) + current};
+  }
   struct Latent {
     std::size_t ship;
     const EncounterGeometry* g;  // as the latch has just measured it
@@ -401,7 +407,10 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
                                .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
                                .act_range = params_.colregs_act_sigmas * s.position_sigma,
                                .act_dcpa = params_.colregs_act_dcpa_sigmas * dcpa_doubt,
-                               .resume_velocity = resume_v};
+                               .latch_dcpa = params_.colregs_latch_dcpa_sigmas *
+                                             dcpaSigma(rel, w, s.position_sigma, s.velocity_sigma),
+                               .resume_velocity = resume_v,
+                               .stopping_course = stopping_course};
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
                                               s.position, s.velocity, spec.radius + s.radius, margins);
     Duty duty{i, &e, th.dcpa_safe};

@@ -160,11 +160,18 @@ struct LatchMargins {
   /// a track whose DCPA is within its doubt of the margin is not yet surely on a collision
   /// course, and holding on keeps the course the other ship expects; near, in doubt, act.
   double act_dcpa{0};
+  /// m: Rule 7(a), "if there is any doubt such risk shall be deemed to exist": a ship not yet
+  /// latched is latched once its DCPA is below dcpa_safe plus this (the track's DCPA doubt).
+  double latch_dcpa{0};
   /// Rule 8(d), "until the other vessel is finally past and clear": the ground velocity the
   /// vessel would take to resume its route. When given, a head-on or give-way duty is not over while that
   /// velocity would make the ship a risk of collision again (the resumed course would close on
   /// it: BELT FERRY in the coast demo).
   std::optional<Vec2> resume_velocity;
+  /// The heading the vessel's present yaw would stop at, and the ground velocity there: a ship
+  /// not yet latched is latched (with its type there) once that course would make it a risk,
+  /// as the hull cannot stop its swing within the course tolerance once the risk begins.
+  std::optional<std::pair<double, Vec2>> stopping_course;
 };
 
 /// Latches each ship's type at its first classification with a risk of collision and releases
