@@ -114,24 +114,19 @@ const LatchedEncounter& EncounterLatch::update(const std::string& ship, double t
     over = !classifyEncounter(own_position, course, v, other_position, other_velocity, th_).geometry.risk;
   }
   if (e.type != EncounterType::None && over) e = LatchedEncounter{};  // released
-  if (e.type == EncounterType::None && a.type != EncounterType::None) {
-    e.type = a.type;
+  auto latch = [&](EncounterType type, double heading) {
+    e.type = type;
     e.t_latched = t;
-    e.held_heading = own_heading;
+    e.held_heading = heading;
     e.held_speed = own_speed;
     e.acting = false;
-  }
+  };
+  if (e.type == EncounterType::None && a.type != EncounterType::None) latch(a.type, own_heading);
   if (e.type == EncounterType::None && margins.stopping_course) {
     const auto& [heading, velocity] = *margins.stopping_course;
-    const EncounterAssessment at_stop =
-        classifyEncounter(own_position, heading, velocity, other_position, other_velocity, in_doubt);
-    if (at_stop.type != EncounterType::None) {
-      e.type = at_stop.type;
-      e.t_latched = t;
-      e.held_heading = heading;  // stop the swing there
-      e.held_speed = own_speed;
-      e.acting = false;
-    }
+    const EncounterType at_stop =
+        classifyEncounter(own_position, heading, velocity, other_position, other_velocity, in_doubt).type;
+    if (at_stop != EncounterType::None) latch(at_stop, heading);  // and stop the swing there
   }
   if (standOnType(e.type) && !e.acting) {
     ColregsThresholds sure = th_;  // Rule 17(b) crossed beyond the track's doubt

@@ -384,6 +384,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
   struct Latent {
     std::size_t ship;
     const EncounterGeometry* g;  // as the latch has just measured it
+    double dcpa_sigma;           // the track's, as measured there
   };
   std::vector<Latent> latent;  // ships with no duty that a turn could make a risk of
   const bool sweep_on = params_.colregs_new_risk_sweep > 0.0;
@@ -398,7 +399,8 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     // still afford to wait for a surer track, near the CPA it cannot (a 3-DOF hull needs the
     // seconds: random encounter 91 of seed 1 collided when the full doubt delayed the action).
     const double time_left = std::clamp(closestApproach(rel, w).tcpa / std::max(th.standon_act_tcpa, 1e-9), 0.0, 1.0);
-    const double dcpa_doubt = dcpaSigma(rel, w, s.position_sigma, s.velocity_sigma) * time_left;
+    const double dcpa_sigma = dcpaSigma(rel, w, s.position_sigma, s.velocity_sigma);
+    const double dcpa_doubt = dcpa_sigma * time_left;
     // The release margin is capped: alongside a ship at a similar speed the TCPA's doubt runs to
     // minutes, and the duty never ended (random encounter 969 of seed 1, 3-DOF: the own ship kept
     // its stand-on course beside TS1 until the time limit, 4 km past the goal).
@@ -407,8 +409,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
                                .act_tcpa = params_.colregs_act_sigmas * tcpa_sigma,
                                .act_range = params_.colregs_act_sigmas * s.position_sigma,
                                .act_dcpa = params_.colregs_act_dcpa_sigmas * dcpa_doubt,
-                               .latch_dcpa = params_.colregs_latch_dcpa_sigmas *
-                                             dcpaSigma(rel, w, s.position_sigma, s.velocity_sigma),
+                               .latch_dcpa = params_.colregs_latch_dcpa_sigmas * dcpa_sigma,
                                .resume_velocity = resume_v,
                                .stopping_course = stopping_course};
     const LatchedEncounter& e = latch_.update(s.name, ctx.t, ctx.own.position, ctx.own.heading, ctx.own.u, own_v,
@@ -423,7 +424,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
     switch (e.type) {
       case EncounterType::None:
         if (latentOnThePresentCourse(e.last, s, th, params_.colregs_new_risk_range, sweep_on))
-          latent.push_back({i, &e.last});
+          latent.push_back({i, &e.last, dcpa_sigma});
         continue;
       case EncounterType::HeadOn:
         duty.port_to_port = true;
@@ -513,10 +514,7 @@ void ColregsCritic::prepare(const LocalContext& ctx, const std::vector<Candidate
       const ObservedShip& ship = ctx.ships[l.ship];
       const EncounterGeometry& g = *l.g;
       const double pass = sweep_on ? newRiskDcpa(g, 0.0, th) : th.dcpa_safe;
-      const double sweep =
-          sweep_on ? newRiskDcpa(g, dcpaSigma(ship.position - ctx.own.position, ship.velocity - own_v,
-                                              ship.position_sigma, ship.velocity_sigma), th)
-                   : 0.0;
+      const double sweep = sweep_on ? newRiskDcpa(g, l.dcpa_sigma, th) : 0.0;
       apply("no new risk", ship.name, [&](const Candidate& c) {
         return predictedPass(c, ship, kInf, th.tcpa_max).distance >= pass &&
                !(sweep_on && sweepsThroughRisk(c, ship, th, sweep, params_.colregs_new_risk_sweep, tol,
